@@ -45,8 +45,10 @@ __all__ = [
     "data_checksum",
     "default_data_home",
     "fetch",
+    "SIMPLIFIED_ARCS",
     "find_simplified_arcs",
     "load",
+    "simplify",
 ]
 
 #: The four actions, in the fixed order used by every table and figure.
@@ -463,3 +465,52 @@ def find_simplified_arcs(raw, simplified, max_width=12):
             "narrowest_exact_width": min((c[1] for c in exact), default=None),
         })
     return pd.DataFrame(rows).set_index("column")
+
+
+#: The raw sensors whose minimum is each simplified distance, as
+#: :func:`find_simplified_arcs` finds them in the data (exact on every row).
+SIMPLIFIED_ARCS = {
+    "SD_front": ("US11", "US12", "US13", "US14", "US15"),
+    "SD_left": ("US18", "US19", "US20"),
+    "SD_right": ("US5", "US6", "US7", "US8", "US9"),
+    "SD_back": ("US23", "US24"),
+}
+
+
+def simplify(raw, n_sensors):
+    """The simplified distances of raw 24-sensor readings, through :data:`SIMPLIFIED_ARCS`.
+
+    This is how the 4- and 2-sensor features of readings that the dataset does not
+    contain (noisy, failed or simulated sensors) are made.
+
+    Parameters
+    ----------
+    raw : array-like of shape (n_samples, 24)
+        Readings in ``US1`` .. ``US24`` order (a DataFrame or an array).
+    n_sensors : {24, 4, 2}
+        The format wanted; 24 returns the readings unchanged.
+
+    Returns
+    -------
+    ndarray of shape (n_samples, n_sensors)
+        Columns in :data:`FEATURE_NAMES` ``[n_sensors]`` order.
+
+    Examples
+    --------
+    >>> raw, _ = load(24)
+    >>> four, _ = load(4)
+    >>> bool((simplify(raw, 4) == four.to_numpy()).all())
+    True
+    """
+    if n_sensors not in SENSOR_FORMATS:
+        raise ValueError(f"n_sensors={n_sensors!r}; allowed values: "
+                         f"{', '.join(map(str, SENSOR_FORMATS))}")
+    readings = np.asarray(raw, dtype=float)
+    if readings.ndim != 2 or readings.shape[1] != 24:
+        raise ValueError(f"raw readings of shape {readings.shape}: expected (n_samples, 24), "
+                         "columns US1 .. US24")
+    if n_sensors == 24:
+        return readings
+    position = {name: i for i, name in enumerate(FEATURE_NAMES[24])}
+    return np.column_stack([readings[:, [position[s] for s in SIMPLIFIED_ARCS[name]]].min(axis=1)
+                            for name in FEATURE_NAMES[n_sensors]])

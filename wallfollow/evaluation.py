@@ -32,7 +32,9 @@ from wallfollow import datasets
 from wallfollow.models import make_model
 
 __all__ = [
+    "BlockedKFold",
     "DEFAULT_TEST_SIZE",
+    "LeaveOneRoundOut",
     "MonteCarloSplit",
     "default_cache_dir",
     "evaluate",
@@ -133,6 +135,101 @@ class MonteCarloSplit(BaseCrossValidator):
         return self.n_splits
 
 
+def _check_gap(gap):
+    if not isinstance(gap, (int, np.integer)) or gap < 0:
+        raise ValueError(f"gap={gap!r}: must be a whole number of samples, 0 or more")
+    return int(gap)
+
+
+def _blocked_split(n_samples, starts, gap):
+    """Test on each block ``[starts[k], starts[k + 1])``; train on the rest, less ``gap``
+    samples on each side of the test block."""
+    edges = list(starts) + [n_samples]
+    every = np.arange(n_samples)
+    for first, stop in zip(edges[:-1], edges[1:]):
+        keep = (every < first - gap) | (every >= stop + gap)
+        yield every[keep], every[first:stop]
+
+
+class BlockedKFold(BaseCrossValidator):
+    """K-fold over contiguous blocks of a time series, never shuffled.
+
+    Fold ``k`` tests on the ``k``-th block of consecutive samples and trains on
+    the others, so a test sample's neighbours in time are in the training set
+    only at the block edges; ``gap`` removes those too.
+
+    Parameters
+    ----------
+    n_splits : int, default 11
+        Number of blocks. 11 blocks of the 5456 samples are 496 each, a 10:1
+        ratio of training to test samples like the paper's Monte-Carlo splits.
+    gap : int, default 0
+        Samples left out of the training set on each side of the test block
+        (at 9 Hz, 45 samples are 5 seconds).
+
+    Examples
+    --------
+    >>> [(train.tolist(), test.tolist()) for train, test in BlockedKFold(3).split(range(6))]
+    [([2, 3, 4, 5], [0, 1]), ([0, 1, 4, 5], [2, 3]), ([0, 1, 2, 3], [4, 5])]
+    >>> [train.tolist() for train, _ in BlockedKFold(3, gap=1).split(range(6))]
+    [[3, 4, 5], [0, 5], [0, 1, 2]]
+    """
+
+    def __init__(self, n_splits=11, gap=0):
+        self.n_splits = n_splits
+        self.gap = gap
+
+    def split(self, X, y=None, groups=None):
+        n_samples = len(X)
+        if not isinstance(self.n_splits, (int, np.integer)) or not 2 <= self.n_splits <= n_samples:
+            raise ValueError(f"n_splits={self.n_splits!r}: must be a whole number from 2 to "
+                             f"{n_samples} (the number of samples)")
+        gap = _check_gap(self.gap)
+        sizes = np.full(self.n_splits, n_samples // self.n_splits)
+        sizes[:n_samples % self.n_splits] += 1
+        starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+        yield from _blocked_split(n_samples, starts, gap)
+
+    def get_n_splits(self, X=None, y=None, groups=None):
+        return self.n_splits
+
+
+class LeaveOneRoundOut(BaseCrossValidator):
+    """Test on one round of the room at a time, train on the other rounds.
+
+    Parameters
+    ----------
+    boundaries : sequence of int
+        First sample of every round after the first, increasing, as
+        :func:`wallfollow.datasets.find_rounds` returns them.
+    gap : int, default 0
+        Samples left out of the training set on each side of the test round.
+
+    Examples
+    --------
+    >>> splitter = LeaveOneRoundOut(boundaries=[2, 5])
+    >>> [test.tolist() for _, test in splitter.split(range(7))]
+    [[0, 1], [2, 3, 4], [5, 6]]
+    """
+
+    def __init__(self, boundaries, gap=0):
+        self.boundaries = boundaries
+        self.gap = gap
+
+    def _starts(self, n_samples):
+        starts = [0] + [int(b) for b in self.boundaries]
+        if any(b <= a for a, b in zip(starts, starts[1:])) or starts[-1] >= n_samples:
+            raise ValueError(f"boundaries={list(self.boundaries)!r}: must increase strictly, "
+                             f"from above 0 to below {n_samples} (the number of samples)")
+        return starts
+
+    def split(self, X, y=None, groups=None):
+        yield from _blocked_split(len(X), self._starts(len(X)), _check_gap(self.gap))
+
+    def get_n_splits(self, X=None, y=None, groups=None):
+        return len(self.boundaries) + 1
+
+
 def default_cache_dir():
     """Folder of cached evaluation results.
 
@@ -188,7 +285,20 @@ def _code_fingerprint(path):
     return hashlib.sha256(ast.dump(tree).encode()).hexdigest()
 
 
-def _cache_key(estimator, n_sensors, data_sha, n_iterations, test_size, random_state):
+def _describe_cv(cv, splits):
+    """What identifies a cross-validator's splits in a cache key: its class, its
+    parameters and a checksum of the index arrays themselves."""
+    digest = hashlib.sha256()
+    for train, test in splits:
+        digest.update(np.asarray(train, dtype=np.int64).tobytes() + b"|")
+        digest.update(np.asarray(test, dtype=np.int64).tobytes() + b"/")
+    params = cv.get_params() if hasattr(cv, "get_params") else {}
+    return {"class": f"{type(cv).__module__}.{type(cv).__qualname__}",
+            "params": {k: repr(v) for k, v in sorted(params.items())},
+            "splits_sha256": digest.hexdigest()}
+
+
+def _cache_key(estimator, n_sensors, data_sha, n_iterations, test_size, random_state, cv=None):
     """What determines a result (not the model's display name: one estimator under two
     names is computed once)."""
     params = estimator.get_params(deep=True)
@@ -202,6 +312,8 @@ def _cache_key(estimator, n_sensors, data_sha, n_iterations, test_size, random_s
         "random_state": int(random_state),
         "versions": _versions(estimator),
     }
+    if cv is not None:  # Monte-Carlo keys stay as they were, so their results stay valid
+        key["cv"] = cv
     digest = hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()
     return key, digest
 
@@ -223,22 +335,36 @@ def _progress_enabled(progress):
 
 
 def _as_stored(predictions, fit_seconds, predict_seconds, extras):
-    return {"predictions": np.asarray(predictions, dtype=np.int8),
-            "fit_seconds": np.asarray(fit_seconds, dtype=float),
+    """Arrays for the cache: predictions as one row per split when every test set has the
+    same size, else concatenated with the test sizes beside them."""
+    rows = [np.asarray(row, dtype=np.int8) for row in predictions]
+    if len({len(row) for row in rows}) == 1:
+        stored = {"predictions": np.stack(rows)}
+    else:
+        stored = {"predictions": np.concatenate(rows),
+                  "test_sizes": np.array([len(row) for row in rows])}
+    return {**stored, "fit_seconds": np.asarray(fit_seconds, dtype=float),
             "predict_seconds": np.asarray(predict_seconds, dtype=float),
             **{f"extra_{k}": np.asarray(v) for k, v in extras.items()}}
 
 
-def _run_splits(name, estimator, X, y, splits, n_jobs, progress):
+def _split_predictions(stored):
+    """The stored predictions, one array per split."""
+    if "test_sizes" in stored:
+        return np.split(stored["predictions"], np.cumsum(stored["test_sizes"])[:-1])
+    return list(stored["predictions"])
+
+
+def _run_splits(name, estimator, X, y, splits, n_jobs, progress, backend):
     """Fit a clone of the estimator on every split, the splits in parallel."""
     tasks = (delayed(_fit_predict)(estimator, X, y, train, test) for train, test in splits)
-    outputs = Parallel(n_jobs=n_jobs, return_as="generator")(tasks)
+    outputs = Parallel(n_jobs=n_jobs, backend=backend, return_as="generator")(tasks)
     if _progress_enabled(progress):
         from tqdm.auto import tqdm
 
         outputs = tqdm(outputs, total=len(splits), desc=name, leave=False)
     outputs = list(outputs)
-    return _as_stored(np.stack([o[0] for o in outputs]), [o[1] for o in outputs],
+    return _as_stored([o[0] for o in outputs], [o[1] for o in outputs],
                       [o[2] for o in outputs], {})
 
 
@@ -250,12 +376,36 @@ _XLA_FLAGS = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
 
 def _vectorised_worker(estimator, X, y, splits, progress):
     os.environ["XLA_FLAGS"] = _XLA_FLAGS
-    return _as_stored(*estimator.fit_predict_splits(X, y, splits, progress=progress))
+    return estimator.fit_predict_splits(X, y, splits, progress=progress)
 
 
-def _run_vectorised(cells, data, n_jobs, progress):
-    """Train the vectorised cells, each in a worker process, ``n_jobs`` at a time;
-    yield (cell, stored result) as each finishes.
+def _shape_groups(splits):
+    """Positions of the splits grouped by (training size, test size): a vectorised
+    program trains one group of equally shaped splits."""
+    groups = {}
+    for i, (train, test) in enumerate(splits):
+        groups.setdefault((len(train), len(test)), []).append(i)
+    return list(groups.values())
+
+
+def _merge_groups(parts, n_splits):
+    """Put the groups' outputs back in split order."""
+    predictions, fit_seconds, predict_seconds = [None] * n_splits, np.zeros(n_splits), np.zeros(n_splits)
+    extras = {}
+    for positions, (predicted, fitted, predict_time, extra) in parts:
+        for j, i in enumerate(positions):
+            predictions[i], fit_seconds[i], predict_seconds[i] = predicted[j], fitted[j], predict_time[j]
+        for k, v in extra.items():
+            extras.setdefault(k, [None] * n_splits)
+            for j, i in enumerate(positions):
+                extras[k][i] = v[j]
+    return _as_stored(predictions, fit_seconds, predict_seconds,
+                      {k: np.stack(v) for k, v in extras.items()})
+
+
+def _run_vectorised(cells, data, n_jobs, progress, backend):
+    """Train the vectorised cells, each group of equally shaped splits in a worker
+    process, ``n_jobs`` at a time; yield (cell, stored result) as each cell finishes.
 
     The accelerator (if JAX has one) is used in-process instead: there the
     work is not limited by CPU cores.
@@ -264,26 +414,44 @@ def _run_vectorised(cells, data, n_jobs, progress):
         return
     import jax
 
+    tasks = [(c, positions) for c, cell in enumerate(cells)
+             for positions in _shape_groups(data[cell["n"]][2])]
+    parts = {c: [] for c in range(len(cells))}
+
+    def finished(c, positions, output):
+        parts[c].append((positions, output))
+        if sum(len(p) for p, _ in parts[c]) == len(data[cells[c]["n"]][2]):
+            return cells[c], _merge_groups(parts[c], len(data[cells[c]["n"]][2]))
+        return None
+
     if jax.default_backend() != "cpu":
-        for cell in cells:
-            yield cell, _as_stored(*cell["estimator"].fit_predict_splits(
-                *data[cell["n"]], progress=_progress_enabled(progress)))
+        for c, positions in tasks:
+            X, y, splits = data[cells[c]["n"]]
+            output = cells[c]["estimator"].fit_predict_splits(
+                X, y, [splits[i] for i in positions], progress=_progress_enabled(progress))
+            done = finished(c, positions, output)
+            if done:
+                yield done
         return
     from joblib import cpu_count
 
-    workers = min(len(cells), cpu_count() if n_jobs in (None, -1) else max(1, n_jobs))
-    # heaviest first, so that the workers finish together
-    order = sorted(range(len(cells)), key=lambda i: -data[cells[i]["n"]][0].shape[1])
-    tasks = [delayed(_vectorised_worker)(cells[i]["estimator"], *data[cells[i]["n"]],
-                                         _progress_enabled(progress) and workers == 1)
-             for i in order]
-    outputs = Parallel(n_jobs=workers, backend="loky", return_as="generator")(tasks)
+    workers = min(len(tasks), cpu_count() if n_jobs in (None, -1) else max(1, n_jobs))
+    # heaviest first (most features, then most splits), so that the workers finish together
+    tasks.sort(key=lambda task: (-data[cells[task[0]]["n"]][0].shape[1], -len(task[1])))
+    jobs = [delayed(_vectorised_worker)(cells[c]["estimator"], data[cells[c]["n"]][0],
+                                        data[cells[c]["n"]][1],
+                                        [data[cells[c]["n"]][2][i] for i in positions],
+                                        _progress_enabled(progress) and workers == 1)
+            for c, positions in tasks]
+    outputs = Parallel(n_jobs=workers, backend=backend or "loky", return_as="generator")(jobs)
     if _progress_enabled(progress) and workers > 1:
         from tqdm.auto import tqdm
 
-        outputs = tqdm(outputs, total=len(tasks), desc="networks", leave=False)
-    for i, output in zip(order, outputs):
-        yield cells[i], output
+        outputs = tqdm(outputs, total=len(jobs), desc="networks", leave=False)
+    for (c, positions), output in zip(tasks, outputs):
+        done = finished(c, positions, output)
+        if done:
+            yield done
 
 
 def _as_estimators(models, random_state):
@@ -294,10 +462,10 @@ def _as_estimators(models, random_state):
     return {name: make_model(name, random_state=random_state) for name in models}
 
 
-def evaluate(models, n_sensors=datasets.SENSOR_FORMATS, *, n_iterations=50,
-             test_size=DEFAULT_TEST_SIZE, random_state=0, n_jobs=1, cache=True,
+def evaluate(models, n_sensors=datasets.SENSOR_FORMATS, *, cv=None, n_iterations=50,
+             test_size=DEFAULT_TEST_SIZE, random_state=0, n_jobs=1, backend=None, cache=True,
              refresh=False, cache_dir=None, progress=None, data_home=None, return_predictions=False):
-    """Score models by Monte-Carlo cross-validation, on the same splits for all.
+    """Score models on the same splits for all: Monte-Carlo, as the paper does, by default.
 
     Parameters
     ----------
@@ -307,15 +475,22 @@ def evaluate(models, n_sensors=datasets.SENSOR_FORMATS, *, n_iterations=50,
         Named models are built with ``make_model(name, random_state)``.
     n_sensors : int or iterable of int, default (24, 4, 2)
         Dataset formats.
+    cv : cross-validator, optional
+        Any object with scikit-learn's ``split(X)`` (for example
+        :class:`BlockedKFold` or :class:`LeaveOneRoundOut`). Default: the
+        paper's Monte-Carlo splits, set by the next three parameters.
     n_iterations : int, default 50
     test_size : int or float, default 546
     random_state : int, default 0
-        Seeds the splits and every estimator.
+        Seeds the Monte-Carlo splits and every estimator.
     n_jobs : int, default 1
         Splits fitted in parallel (joblib); results do not depend on it.
+    backend : str, optional
+        joblib backend, for example ``"dask"`` inside a ``dask.distributed``
+        client's context (see the scaling chapter). Default: joblib's (loky).
     cache : bool, default True
         Read and write results in ``cache_dir``, keyed by everything that
-        determines them (model and parameters, data checksum, split settings,
+        determines them (model and parameters, data checksum, the splits,
         library versions).
     refresh : bool, default False
         Recompute even when a cached result exists, and overwrite it.
@@ -327,18 +502,19 @@ def evaluate(models, n_sensors=datasets.SENSOR_FORMATS, *, n_iterations=50,
     data_home : optional
         Passed to :func:`wallfollow.datasets.load`.
     return_predictions : bool, default False
-        Also return ``{(model, n_sensors): predictions}``, each an
-        ``(n_iterations, test_size)`` array of class codes (positions in
-        :data:`wallfollow.datasets.CLASSES`), and the extras (for example
-        training curves) that a model's vectorised path returns.
+        Also return ``{(model, n_sensors): predictions}`` of class codes
+        (positions in :data:`wallfollow.datasets.CLASSES`): an
+        ``(n_splits, test_size)`` array when every test set has the same
+        size, else a list of one array per split. And the extras (for
+        example training curves) that a model's vectorised path returns.
 
     Returns
     -------
     results : pandas.DataFrame
         One row per (model, n_sensors, split): ``model``, ``n_sensors``,
-        ``split``, ``accuracy`` (a fraction), ``fit_seconds``,
+        ``split``, ``accuracy`` (a fraction), ``test_size``, ``fit_seconds``,
         ``predict_seconds``.
-    predictions : dict
+    predictions, extras : dict
         Only with ``return_predictions=True``.
 
     Examples
@@ -347,6 +523,9 @@ def evaluate(models, n_sensors=datasets.SENSOR_FORMATS, *, n_iterations=50,
     ...                    progress=False)
     >>> results.groupby("model").accuracy.mean().round(3).to_dict()
     {'DT': 1.0, 'GNB': 0.913}
+    >>> blocked = evaluate("GNB", n_sensors=2, cv=BlockedKFold(4), cache=False, progress=False)
+    >>> blocked.test_size.tolist()
+    [1364, 1364, 1364, 1364]
     """
     estimators = _as_estimators(models, random_state)
     formats = [n_sensors] if isinstance(n_sensors, (int, np.integer)) else list(n_sensors)
@@ -355,13 +534,20 @@ def evaluate(models, n_sensors=datasets.SENSOR_FORMATS, *, n_iterations=50,
     for n in formats:
         X, y = datasets.load(n, data_home=data_home)
         X_values, y_codes = X.to_numpy(), y.cat.codes.to_numpy().astype(np.int64)
-        test_count = _resolve_test_size(len(X), test_size)
-        splits = monte_carlo_splits(len(X), n_iterations, test_count, random_state)
+        if cv is None:
+            test_count = _resolve_test_size(len(X), test_size)
+            splits = monte_carlo_splits(len(X), n_iterations, test_count, random_state)
+            described, split_count = None, n_iterations
+        else:
+            splits = [(np.asarray(train), np.asarray(test)) for train, test in cv.split(X_values)]
+            if not splits:
+                raise ValueError(f"cv={cv!r} gave no splits")
+            described, split_count, test_count = _describe_cv(cv, splits), len(splits), 0
         data[n] = (X_values, y_codes, splits)
         data_sha = datasets.data_checksum(n, data_home=data_home)
         for name, estimator in estimators.items():
-            key, digest = _cache_key(estimator, n, data_sha, n_iterations, test_count,
-                                     random_state)
+            key, digest = _cache_key(estimator, n, data_sha, split_count, test_count,
+                                     random_state, described)
             cells.append({"name": name, "n": n, "estimator": estimator, "key": key,
                           "path": cache_dir / f"{n}-sensors-{digest[:24]}.npz", "stored": None})
     for cell in cells:
@@ -370,7 +556,7 @@ def evaluate(models, n_sensors=datasets.SENSOR_FORMATS, *, n_iterations=50,
                 cell["stored"] = {k: archive[k] for k in archive.files}
     missing = [cell for cell in cells if cell["stored"] is None]
     vectorised = [cell for cell in missing if hasattr(cell["estimator"], "fit_predict_splits")]
-    for cell, output in _run_vectorised(vectorised, data, n_jobs, progress):
+    for cell, output in _run_vectorised(vectorised, data, n_jobs, progress, backend):
         cell["stored"] = output
         if cache:  # as each finishes, so that an interrupted run keeps what it did
             _store(cell["path"], output, cell["key"], cell["name"])
@@ -378,20 +564,20 @@ def evaluate(models, n_sensors=datasets.SENSOR_FORMATS, *, n_iterations=50,
         if cell["stored"] is None:
             X_values, y_codes, splits = data[cell["n"]]
             cell["stored"] = _run_splits(cell["name"], cell["estimator"], X_values, y_codes,
-                                         splits, n_jobs, progress)
+                                         splits, n_jobs, progress, backend)
             if cache:
                 _store(cell["path"], cell["stored"], cell["key"], cell["name"])
     frames, predictions, extras = [], {}, {}
     for cell in cells:
         name, n, stored = cell["name"], cell["n"], cell["stored"]
         _, y_codes, splits = data[n]
-        truth = np.stack([y_codes[test] for _, test in splits])
-        accuracy = (stored["predictions"] == truth).mean(axis=1)
+        rows = _split_predictions(stored)
+        accuracy = [float(np.mean(row == y_codes[test])) for row, (_, test) in zip(rows, splits)]
         frames.append(pd.DataFrame({
             "model": name, "n_sensors": n, "split": np.arange(len(splits)),
-            "accuracy": accuracy, "fit_seconds": stored["fit_seconds"],
-            "predict_seconds": stored["predict_seconds"]}))
-        predictions[(name, n)] = stored["predictions"]
+            "accuracy": accuracy, "test_size": [len(test) for _, test in splits],
+            "fit_seconds": stored["fit_seconds"], "predict_seconds": stored["predict_seconds"]}))
+        predictions[(name, n)] = stored["predictions"] if "test_sizes" not in stored else rows
         extras[(name, n)] = {k[len("extra_"):]: v for k, v in stored.items()
                              if k.startswith("extra_")}
     results = pd.concat(frames, ignore_index=True)

@@ -30,6 +30,13 @@ __all__ = [
     "class_scatter_figure",
     "confusion_matrix_figure",
     "decision_region_figure",
+    "evaluation_comparison_figure",
+    "MODEL_COLORS",
+    "NETWORK_COLORS",
+    "robustness_figure",
+    "rounds_figure",
+    "run_animation_figure",
+    "trajectory_figure",
     "sensor_layout_figure",
     "time_series_figure",
     "training_curves_figure",
@@ -398,3 +405,238 @@ def training_curves_figure(histories):
     fig.update_xaxes(title_text="epoch")
     return _layout(fig, f"Training curves, {formats[0]} sensors (mean and range over splits)",
                    height=460)
+
+
+#: One colour per model: the classical models from ColorBrewer's Set1, the networks as
+#: :data:`NETWORK_COLORS`.
+MODEL_COLORS = {"DT": "#e41a1c", "GBC": "#377eb8", "RFC": "#4daf4a", "LDA": "#984ea3",
+                "SVM": "#ff7f00", "KNN": "#a65628", "GNB": "#f781bf", **NETWORK_COLORS}
+
+
+def rounds_figure(matches, boundaries, X, anchor=None):
+    """How the rounds were found: the matched lap length at every moment, and the cuts.
+
+    Parameters
+    ----------
+    matches : pandas.DataFrame
+        From :func:`wallfollow.timeseries.lap_matches` (``lap``, ``distance``).
+    boundaries : list of int
+        From :func:`wallfollow.timeseries.find_rounds`.
+    X : pandas.DataFrame
+        The 2-sensor readings (``SD_front``, ``SD_left``), drawn below for orientation.
+    anchor : int, optional
+        The chain's first sample, marked.
+    """
+    from plotly.subplots import make_subplots
+
+    fig = make_subplots(rows=2, cols=1, shared_xaxes=True, vertical_spacing=0.08,
+                        subplot_titles=["samples to the most alike moment one lap later",
+                                        "simplified distances (m)"])
+    seconds = np.arange(len(X)) / SAMPLING_RATE_HZ
+    fig.add_trace(go.Scattergl(
+        x=matches.index / SAMPLING_RATE_HZ, y=matches["lap"], mode="markers", name="best match",
+        marker=dict(size=3, color=matches["distance"], colorscale="Viridis_r", showscale=True,
+                    colorbar=dict(title="RMS<br>difference (m)", len=0.5, y=0.78)),
+        hovertemplate="t = %{x:.1f} s: one lap = %{y} samples<extra></extra>"), row=1, col=1)
+    for column, colour in zip(X.columns, ["#444444", "#999999"]):
+        fig.add_trace(go.Scattergl(x=seconds, y=X[column], mode="lines", name=column,
+                                   line=dict(width=1, color=colour)), row=2, col=1)
+    chain = ([anchor] if anchor is not None else []) + list(boundaries)
+    for k, sample in enumerate(chain):
+        is_anchor = anchor is not None and k == 0
+        fig.add_vline(x=sample / SAMPLING_RATE_HZ, line=dict(
+            color="#d62728", width=1, dash="dot" if is_anchor else "solid"))
+    fig.update_xaxes(title_text="time (s)", row=2, col=1)
+    fig.update_yaxes(title_text="lap (samples)", row=1, col=1)
+    return _layout(fig, f"{len(boundaries) + 1} rounds: cut where the readings repeat "
+                        "(red lines; dotted: the chain's start)", height=560)
+
+
+def evaluation_comparison_figure(summary, order=None):
+    """Accuracy under each evaluation, per model: one row per model, a marker per
+    evaluation, a dropdown for the format.
+
+    Parameters
+    ----------
+    summary : pandas.DataFrame
+        Columns ``model``, ``n_sensors``, ``evaluation`` and ``accuracy``
+        (a fraction; the mean over that evaluation's splits).
+    order : list of str, optional
+        Model order, top to bottom.
+    """
+    order = list(dict.fromkeys(summary["model"])) if order is None else list(order)
+    formats = list(dict.fromkeys(summary["n_sensors"]))
+    evaluations = list(dict.fromkeys(summary["evaluation"]))
+    symbols = ["circle", "diamond", "square", "x", "triangle-up"]
+    colours = ["#4c72b0", "#dd8452", "#c44e52", "#55a868", "#8172b3"]
+    fig = go.Figure()
+    visibility = []
+    for n in formats:
+        part = summary[summary["n_sensors"] == n].set_index(["model", "evaluation"])["accuracy"]
+        for k, evaluation in enumerate(evaluations):
+            values = [100 * part.get((m, evaluation), np.nan) for m in order]
+            fig.add_trace(go.Scatter(
+                x=values, y=order, mode="markers", name=evaluation, visible=n == formats[0],
+                marker=dict(symbol=symbols[k % 5], size=10, color=colours[k % 5]),
+                hovertemplate=f"%{{y}}, {evaluation}: %{{x:.2f}}%<extra>{n} sensors</extra>"))
+            visibility.append(n)
+    buttons = [dict(label=f"{n} sensors", method="update",
+                    args=[{"visible": [v == n for v in visibility]},
+                          {"title": f"Accuracy by evaluation, {n} sensors"}]) for n in formats]
+    fig.update_layout(updatemenus=[dict(buttons=buttons, x=1.0, xanchor="right", y=1.15,
+                                        yanchor="top")])
+    fig.update_yaxes(autorange="reversed")
+    fig.update_xaxes(title_text="mean test accuracy (%)")
+    return _layout(fig, f"Accuracy by evaluation, {formats[0]} sensors", height=480)
+
+
+def robustness_figure(curves, order=None):
+    """Accuracy against the size of a fault, a panel per format, a dropdown for the fault.
+
+    Parameters
+    ----------
+    curves : pandas.DataFrame
+        From :func:`wallfollow.robustness.robustness_curves`.
+    order : list of str, optional
+        Model order.
+    """
+    from plotly.subplots import make_subplots
+
+    order = list(dict.fromkeys(curves["model"])) if order is None else list(order)
+    formats = list(dict.fromkeys(curves["n_sensors"]))
+    corruptions = list(dict.fromkeys(curves["corruption"]))
+    axis_titles = {"noise": "noise standard deviation (m)", "failed-max": "failed sensors (read 5 m)",
+                   "failed-zero": "failed sensors (read 0 m)"}
+    mean = curves.groupby(["corruption", "n_sensors", "model", "level"])["accuracy"].mean()
+    fig = make_subplots(rows=1, cols=len(formats), shared_yaxes=True,
+                        subplot_titles=[f"{n} sensors" for n in formats])
+    visibility = []
+    for corruption in corruptions:
+        for column, n in enumerate(formats, start=1):
+            for model in order:
+                if (corruption, n, model) not in mean.index:
+                    continue
+                line = mean.loc[corruption, n, model]
+                fig.add_trace(go.Scatter(
+                    x=line.index, y=100 * line.to_numpy(), mode="lines+markers", name=model,
+                    legendgroup=model, showlegend=column == 1, visible=corruption == corruptions[0],
+                    line=dict(color=MODEL_COLORS.get(model, "#555555"), width=2),
+                    marker=dict(size=5),
+                    hovertemplate=f"{model}, {n} sensors: %{{y:.1f}}% at %{{x}}<extra></extra>"),
+                    row=1, col=column)
+                visibility.append(corruption)
+    buttons = [dict(label=corruption, method="update",
+                    args=[{"visible": [v == corruption for v in visibility]},
+                          {"title": f"Accuracy under {corruption}",
+                           **{f"xaxis{'' if k == 1 else k}.title.text":
+                              axis_titles.get(corruption, "") for k in range(1, len(formats) + 1)}}])
+               for corruption in corruptions]
+    fig.update_layout(updatemenus=[dict(buttons=buttons, x=1.0, xanchor="right", y=1.18,
+                                        yanchor="top")])
+    fig.update_yaxes(title_text="test accuracy (%)", row=1, col=1)
+    fig.update_xaxes(title_text=axis_titles.get(corruptions[0], ""))
+    return _layout(fig, f"Accuracy under {corruptions[0]}", height=480)
+
+
+def _walls_trace(room):
+    points = np.vstack([np.asarray(room.vertices, dtype=float), room.vertices[0]])
+    return go.Scatter(x=points[:, 0], y=points[:, 1], mode="lines", name="walls",
+                      line=dict(color="#333333", width=3), hoverinfo="skip", showlegend=False)
+
+
+def trajectory_figure(runs, title="Where each controller drove"):
+    """Paths of simulated runs, coloured by action; a dropdown picks the controller.
+
+    Parameters
+    ----------
+    runs : dict
+        ``{label: SimulationResult}`` from :func:`wallfollow.simulation.simulate`,
+        all in one room.
+    """
+    labels = list(runs)
+    room = runs[labels[0]].room
+    fig = go.Figure([_walls_trace(room)])
+    visibility = [None]
+    for label in labels:
+        run = runs[label]
+        x, y = run.poses[:-1, 0], run.poses[:-1, 1]
+        seconds = np.arange(len(run.actions)) / SAMPLING_RATE_HZ
+        for code, action in enumerate(CLASSES):
+            chosen = run.actions == code
+            fig.add_trace(go.Scattergl(
+                x=x[chosen], y=y[chosen], mode="markers", name=action, legendgroup=action,
+                marker=dict(size=4, color=CLASS_COLORS[action]), visible=label == labels[0],
+                showlegend=True, customdata=seconds[chosen],
+                hovertemplate=f"{label}: {action} at t = %{{customdata:.1f}} s<extra></extra>"))
+            visibility.append(label)
+        contact = run.contact if run.contact is not None else np.zeros(len(run.actions), bool)
+        fig.add_trace(go.Scatter(x=x[contact], y=y[contact], mode="markers", name="wall contact",
+                                 marker=dict(size=10, symbol="x", color="black"),
+                                 visible=label == labels[0]))
+        visibility.append(label)
+
+    def summary(label):
+        return f"{label}: {runs[label].laps} laps, {runs[label].collisions} collisions"
+
+    buttons = [dict(label=label, method="update",
+                    args=[{"visible": [v is None or v == label for v in visibility]},
+                          {"title": f"{title}. {summary(label)}"}]) for label in labels]
+    fig.update_layout(updatemenus=[dict(buttons=buttons, x=1.0, xanchor="right", y=1.15,
+                                        yanchor="top")])
+    fig.update_yaxes(scaleanchor="x", scaleratio=1, title_text="y (m)")
+    fig.update_xaxes(title_text="x (m)")
+    return _layout(fig, f"{title}. {summary(labels[0])}", height=560)
+
+
+def run_animation_figure(run, label="", frame_seconds=1.0, trail_seconds=10.0):
+    """One simulated run as an animation: the robot, its heading and the last few
+    seconds of its path, with play and a time slider.
+
+    Parameters
+    ----------
+    run : SimulationResult
+    label : str
+    frame_seconds : float, default 1
+        Time between frames (the slider's step).
+    trail_seconds : float, default 10
+    """
+    from wallfollow.simulation import ROBOT_RADIUS
+
+    step = max(1, int(round(frame_seconds * SAMPLING_RATE_HZ)))
+    trail = int(round(trail_seconds * SAMPLING_RATE_HZ))
+    angles = np.linspace(0, 2 * np.pi, 25)
+
+    def traces(i):
+        x, y, heading = run.poses[i]
+        action = CLASSES[run.actions[min(i, len(run.actions) - 1)]]
+        start = max(0, i - trail)
+        return [go.Scatter(x=run.poses[start:i + 1, 0], y=run.poses[start:i + 1, 1], mode="lines",
+                           line=dict(color="#888888", width=2), name="last seconds"),
+                go.Scatter(x=x + ROBOT_RADIUS * np.cos(angles), y=y + ROBOT_RADIUS * np.sin(angles),
+                           mode="lines", fill="toself", line=dict(color=CLASS_COLORS[action]),
+                           name=action),
+                go.Scatter(x=[x, x + 2 * ROBOT_RADIUS * np.cos(heading)],
+                           y=[y, y + 2 * ROBOT_RADIUS * np.sin(heading)], mode="lines",
+                           line=dict(color="black", width=3), name="heading")]
+
+    moments = list(range(0, len(run.poses) - 1, step))
+    fig = go.Figure(data=[_walls_trace(run.room)] + traces(0),
+                    frames=[go.Frame(data=traces(i), traces=[1, 2, 3], name=str(i)) for i in moments])
+    slider = dict(active=0, currentvalue=dict(prefix="t = ", suffix=" s"), pad=dict(t=40),
+                  steps=[dict(method="animate", label=f"{i / SAMPLING_RATE_HZ:.0f}",
+                              args=[[str(i)], dict(mode="immediate", frame=dict(duration=0,
+                                                                                redraw=False),
+                                                   transition=dict(duration=0))])
+                         for i in moments])
+    play = dict(type="buttons", showactive=False, x=0.0, y=1.12, xanchor="left",
+                buttons=[dict(label="play", method="animate",
+                              args=[None, dict(frame=dict(duration=100, redraw=False),
+                                               fromcurrent=True, transition=dict(duration=0))]),
+                         dict(label="pause", method="animate",
+                              args=[[None], dict(mode="immediate", frame=dict(duration=0))])])
+    bounds = np.asarray(run.room.vertices, dtype=float)
+    fig.update_layout(sliders=[slider], updatemenus=[play], showlegend=False)
+    fig.update_xaxes(range=[bounds[:, 0].min() - 0.3, bounds[:, 0].max() + 0.3], title_text="x (m)")
+    fig.update_yaxes(range=[bounds[:, 1].min() - 0.3, bounds[:, 1].max() + 0.3], scaleanchor="x",
+                     scaleratio=1, title_text="y (m)")
+    return _layout(fig, f"{label} driving (colour: the action it chose)", height=600)
