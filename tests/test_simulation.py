@@ -41,7 +41,7 @@ def test_kinematics_straight_and_turning():
 
 
 def test_a_robot_driving_straight_at_a_wall_collides_and_stops_there():
-    room = Room("box", ((0, 0), (4, 0), (4, 4), (0, 4)), start=(2.0, 2.0, 0.0), centre=(2, 2))
+    room = Room("box", ((0, 0), (4, 0), (4, 4), (0, 4)), start=(2.0, 2.0, 0.0))
     run = simulate(lambda features: np.zeros(len(features), int), 2, room=room, seconds=20)
     assert run.collisions == 1
     assert run.poses[:, 0].max() <= 4 - ROBOT_RADIUS + 1e-9
@@ -68,3 +68,14 @@ def test_unknown_room_and_format_are_refused(tree_2):
         simulate(tree_2, 2, room="attic")
     with pytest.raises(ValueError, match="n_sensors=3"):
         simulate(tree_2, 3)
+
+
+def test_checkpoints_lie_inside_the_room_in_clockwise_order():
+    points = ROOMS["square"].checkpoints
+    # walls counter-clockwise from the bottom; a clockwise lap meets them in reverse
+    assert points.round(3).tolist() == [[0.7, 2.5], [2.5, 4.3], [4.3, 2.5], [2.5, 0.7]]
+
+
+def test_circling_in_the_middle_of_the_room_completes_no_lap():
+    run = simulate(lambda f: np.full(len(f), 3), 2, room="square", seconds=120)  # left turns
+    assert run.laps == 0

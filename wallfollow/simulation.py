@@ -64,23 +64,28 @@ ACTION_COMMANDS = {
 
 @dataclass(frozen=True)
 class Room:
-    """A room: its wall polygon, a start pose, and a point that a lap goes round.
+    """A room: its wall polygon and a start pose.
+
+    A lap is a clockwise circuit along the walls: the robot must pass, in
+    order, within :attr:`checkpoint_radius` of a checkpoint beside each wall
+    (its midpoint, :attr:`checkpoint_offset` into the room), and back to the
+    first one. Driving in circles in the middle of the room completes none.
 
     Parameters
     ----------
     name : str
     vertices : sequence of (x, y)
-        The walls, in order (metres); the polygon is closed automatically.
+        The walls, counter-clockwise (metres); the polygon is closed automatically.
     start : (x, y, heading)
         Start pose, heading in radians.
-    centre : (x, y)
-        Laps are counted as clockwise turns of the robot around this point.
+    checkpoint_offset, checkpoint_radius : float, default 0.7 and 1.0
     """
 
     name: str
     vertices: tuple
     start: tuple
-    centre: tuple
+    checkpoint_offset: float = 0.7
+    checkpoint_radius: float = 1.0
 
     @property
     def segments(self):
@@ -88,17 +93,39 @@ class Room:
         points = np.asarray(self.vertices, dtype=float)
         return np.stack([points, np.roll(points, -1, axis=0)], axis=1)
 
+    @property
+    def checkpoints(self):
+        """One point per wall, in the order a clockwise lap passes them."""
+        segments = self.segments
+        edge = segments[:, 1] - segments[:, 0]
+        inward = np.stack([-edge[:, 1], edge[:, 0]], axis=1) / np.linalg.norm(edge, axis=1)[:, None]
+        points = segments.mean(axis=1) + self.checkpoint_offset * inward
+        return points[::-1]
+
 
 #: Rooms to drive in. The default, ``"L"``, is 6 m by 5 m with one inner corner;
 #: ``"square"`` is 5 m by 5 m; ``"U"`` is 8 m by 4 m with two 2 m wide arms.
 ROOMS = {
-    "L": Room("L", ((0, 0), (6, 0), (6, 3), (3, 3), (3, 5), (0, 5)),
-              start=(4.5, 0.7, math.pi), centre=(1.5, 1.5)),
-    "square": Room("square", ((0, 0), (5, 0), (5, 5), (0, 5)),
-                   start=(2.5, 0.7, math.pi), centre=(2.5, 2.5)),
+    "L": Room("L", ((0, 0), (6, 0), (6, 3), (3, 3), (3, 5), (0, 5)), start=(4.5, 0.7, math.pi)),
+    "square": Room("square", ((0, 0), (5, 0), (5, 5), (0, 5)), start=(2.5, 0.7, math.pi)),
     "U": Room("U", ((0, 0), (8, 0), (8, 4), (6, 4), (6, 1.6), (2, 1.6), (2, 4), (0, 4)),
-              start=(5.0, 0.6, math.pi), centre=(1.0, 0.8)),
+              start=(5.0, 0.6, math.pi)),
 }
+
+
+class _LapCounter:
+    def __init__(self, room, position):
+        self.points, self.radius = room.checkpoints, room.checkpoint_radius
+        self.first = int(np.argmin(np.linalg.norm(self.points - position, axis=1)))
+        self.next, self.visited, self.laps = self.first, 0, 0
+
+    def update(self, position):
+        if np.linalg.norm(self.points[self.next] - position) <= self.radius:
+            self.visited += 1
+            self.next = (self.next + 1) % len(self.points)
+            if self.visited == len(self.points) + 1:  # back at the first one
+                self.laps += 1
+                self.visited = 1
 
 
 def cast_rays(origin, angles, segments, max_range=np.inf):
@@ -179,7 +206,7 @@ class SimulationResult:
     readings : ndarray of shape (n_steps, 24)
         The simulated sonar, ``US1`` .. ``US24``, before each action.
     laps : int
-        Complete clockwise turns around the room's centre point.
+        Complete clockwise circuits of the room (see :class:`Room`).
     collisions : int
         Times the robot's disc touched a wall (each contact counted once).
     room : Room
@@ -302,7 +329,7 @@ def simulate(controller, n_sensors, room=None, seconds=120, seed=0, *, noise=0.0
     rng = np.random.default_rng(seed)
     pose = tuple(float(v) for v in room.start)
     poses, actions, readings, contact = [pose], [], [], []
-    winding, previous_angle = 0.0, math.atan2(pose[1] - room.centre[1], pose[0] - room.centre[0])
+    laps = _LapCounter(room, np.array(pose[:2]))
     collisions, touching = 0, False
     for _ in range(n_steps):
         sensed = _sense(pose, segments, offsets, robustness.MAX_RANGE)
@@ -320,13 +347,11 @@ def simulate(controller, n_sensors, room=None, seconds=120, seed=0, *, noise=0.0
         readings.append(sensed)
         actions.append(action)
         contact.append(hit)
-        angle = math.atan2(candidate[1] - room.centre[1], candidate[0] - room.centre[0])
-        winding += (angle - previous_angle + math.pi) % (2 * math.pi) - math.pi
-        previous_angle = angle
+        laps.update(np.array(candidate[:2]))
         pose = candidate
         poses.append(pose)
         if hit and stop_on_collision:
             break
     return SimulationResult(poses=np.array(poses), actions=np.array(actions, dtype=int),
-                            readings=np.array(readings), laps=int(max(0.0, -winding) // (2 * math.pi)),
+                            readings=np.array(readings), laps=laps.laps,
                             collisions=collisions, room=room, contact=np.array(contact))
