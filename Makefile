@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 JUPYTER_BOOK_FLAGS ?= -W --keep-going
 
-.PHONY: book test benchmark clean clean-cache dot data
+.PHONY: book test browser-test benchmark clean clean-cache dot chromium data
 
 $(STAMP): requirements.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "error: Python 3.11 or newer is needed (found " + sys.version.split()[0] + "); set PYTHON=python3.11")'
@@ -24,6 +24,13 @@ dot:
 	  elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then sudo apt-get update -qq && sudo apt-get install -y -qq graphviz; \
 	  else echo "error: Graphviz's dot program is missing: install it (sudo apt-get install graphviz) and run make again" >&2; exit 1; fi; }
 
+# Debian's chromium, for the browser tests (Playwright drives it; no browser download).
+chromium:
+	@test -x "$${CHROMIUM:-/usr/bin/chromium}" || { \
+	  if [ "$$(id -u)" = 0 ]; then apt-get update -qq && apt-get install -y -qq chromium; \
+	  elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then sudo apt-get update -qq && sudo apt-get install -y -qq chromium; \
+	  else echo "error: chromium is missing: install it (sudo apt-get install chromium) and run make again" >&2; exit 1; fi; }
+
 # Download (or read from $$WALLFOLLOW_DATA) and verify the three data files.
 data: $(STAMP)
 	$(BIN)/python -m wallfollow fetch
@@ -39,8 +46,15 @@ book: $(STAMP) dot data _static/plotly.min.js
 test: $(STAMP) dot
 	$(BIN)/python -m pytest
 
+# The built book in a real browser (run after `make book`).
+browser-test: $(STAMP) chromium
+	$(BIN)/python -m pytest -m browser tests/test_browser.py
+
 benchmark: $(STAMP)
 	$(BIN)/python benchmarks/classical.py
+	$(BIN)/python benchmarks/deep.py --skip-total
+	$(BIN)/python benchmarks/simulation.py
+	$(BIN)/python benchmarks/build.py
 
 clean:
 	rm -rf _build _static/plotly.min.js

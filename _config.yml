@@ -18,10 +18,14 @@ parse:
   myst_enable_extensions: [dollarmath, colon_fence, deflist]
 
 html:
+  # every chapter downloads as a notebook (.ipynb) to rerun in Jupyter
   use_download_button: true
   home_page_in_navbar: true
 
 sphinx:
+  # MathJax served from the site itself (sphinx-mathjax-offline copies it into _static/mathjax),
+  # so that pages with maths work offline and ask no CDN.
+  extra_extensions: [sphinx-mathjax-offline]
   config:
     html_show_copyright: false
     nb_render_text_lexer: none

@@ -8,6 +8,8 @@ Examples
         --seed 0 --jobs 2 --output results.csv
     python -m wallfollow table1 --models DT,GNB --sensors 2 --iterations 10
     python -m wallfollow fetch
+    python -m wallfollow evaluate --models DT,GBC --iterations 1000 --backend dask \\
+        --scheduler tcp://127.0.0.1:8786 --output results.csv
 """
 
 from __future__ import annotations
@@ -82,6 +84,11 @@ def _parser():
                         help="folder of cached results (default: $WALLFOLLOW_CACHE, else "
                              ".cache/results in a checkout)")
     common.add_argument("--no-progress", action="store_true", help="hide the progress bar")
+    common.add_argument("--backend", choices=["loky", "dask"], default=None,
+                        help="joblib backend for the splits (default: loky, local processes); "
+                             "'dask' runs them on the Dask cluster given by --scheduler")
+    common.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                        help="Dask scheduler address, e.g. tcp://10.0.0.5:8786 (with --backend dask)")
     evaluate = commands.add_parser(
         "evaluate", parents=[common], help="write the per-split results as CSV",
         description="Score models on Monte-Carlo splits; write one row per "
@@ -101,18 +108,32 @@ def _parser():
 
 
 def _run(arguments):
+    import contextlib
+
     from wallfollow.evaluation import evaluate
 
-    return evaluate(arguments.models, arguments.sensors, n_iterations=arguments.iterations,
-                    test_size=arguments.test_size, random_state=arguments.seed,
-                    n_jobs=arguments.jobs, cache=True, refresh=arguments.no_cache,
-                    cache_dir=arguments.cache_dir,
-                    progress=False if arguments.no_progress else None)
+    context = contextlib.nullcontext()
+    if arguments.backend == "dask":
+        from dask.distributed import Client
+
+        context = Client(arguments.scheduler)
+    with context:
+        return evaluate(arguments.models, arguments.sensors, n_iterations=arguments.iterations,
+                        test_size=arguments.test_size, random_state=arguments.seed,
+                        n_jobs=-1 if arguments.backend == "dask" else arguments.jobs,
+                        backend=arguments.backend, cache=True, refresh=arguments.no_cache,
+                        cache_dir=arguments.cache_dir,
+                        progress=False if arguments.no_progress else None)
 
 
 def main(argv=None):
     """Run the command line; return the exit status."""
-    arguments = _parser().parse_args(argv)
+    parser = _parser()
+    arguments = parser.parse_args(argv)
+    if getattr(arguments, "backend", None) == "dask" and not arguments.scheduler:
+        parser.error("--backend dask needs --scheduler ADDRESS (a running Dask scheduler)")
+    if getattr(arguments, "scheduler", None) and getattr(arguments, "backend", None) != "dask":
+        parser.error("--scheduler is only used with --backend dask")
     try:
         if arguments.command == "fetch":
             for n in datasets.SENSOR_FORMATS:

@@ -355,15 +355,26 @@ def _split_predictions(stored):
     return list(stored["predictions"])
 
 
+def _backend(backend):
+    """joblib's configuration for a named backend (external ones such as "dask" are
+    registered by ``parallel_config``), or nothing for joblib's default."""
+    import contextlib
+
+    from joblib import parallel_config
+
+    return parallel_config(backend=backend) if backend else contextlib.nullcontext()
+
+
 def _run_splits(name, estimator, X, y, splits, n_jobs, progress, backend):
     """Fit a clone of the estimator on every split, the splits in parallel."""
     tasks = (delayed(_fit_predict)(estimator, X, y, train, test) for train, test in splits)
-    outputs = Parallel(n_jobs=n_jobs, backend=backend, return_as="generator")(tasks)
-    if _progress_enabled(progress):
-        from tqdm.auto import tqdm
+    with _backend(backend):
+        outputs = Parallel(n_jobs=n_jobs, return_as="generator")(tasks)
+        if _progress_enabled(progress):
+            from tqdm.auto import tqdm
 
-        outputs = tqdm(outputs, total=len(splits), desc=name, leave=False)
-    outputs = list(outputs)
+            outputs = tqdm(outputs, total=len(splits), desc=name, leave=False)
+        outputs = list(outputs)
     return _as_stored([o[0] for o in outputs], [o[1] for o in outputs],
                       [o[2] for o in outputs], {})
 
@@ -443,15 +454,16 @@ def _run_vectorised(cells, data, n_jobs, progress, backend):
                                         [data[cells[c]["n"]][2][i] for i in positions],
                                         _progress_enabled(progress) and workers == 1)
             for c, positions in tasks]
-    outputs = Parallel(n_jobs=workers, backend=backend or "loky", return_as="generator")(jobs)
-    if _progress_enabled(progress) and workers > 1:
-        from tqdm.auto import tqdm
+    with _backend(backend or "loky"):
+        outputs = Parallel(n_jobs=workers, return_as="generator")(jobs)
+        if _progress_enabled(progress) and workers > 1:
+            from tqdm.auto import tqdm
 
-        outputs = tqdm(outputs, total=len(jobs), desc="networks", leave=False)
-    for (c, positions), output in zip(tasks, outputs):
-        done = finished(c, positions, output)
-        if done:
-            yield done
+            outputs = tqdm(outputs, total=len(jobs), desc="networks", leave=False)
+        for (c, positions), output in zip(tasks, outputs):
+            done = finished(c, positions, output)
+            if done:
+                yield done
 
 
 def _as_estimators(models, random_state):

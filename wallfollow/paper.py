@@ -17,7 +17,7 @@ import pandas as pd
 
 from wallfollow.models import PAPER_NAMES
 
-__all__ = ["CITATION", "compare_with_paper", "table1", "table2", "uci_statistics"]
+__all__ = ["CITATION", "compare_with_paper", "scoreboard", "table1", "table2", "uci_statistics"]
 
 CITATION = ('I. Hammad, K. El-Sankary and J. Gu, "A Comparative Study on Machine Learning '
             'Algorithms for the Control of a Wall Following Robot", IEEE ROBIO 2019, '
@@ -119,3 +119,91 @@ def uci_statistics():
     [0.4, 5.0]
     """
     return _read("uci_statistics.csv").set_index("column")[["min", "max", "mean", "std"]]
+
+
+#: How near our mean must be to a published accuracy to count as "close" when the
+#: published value lies outside our interval: half a percentage point.
+CLOSE = 0.005
+
+
+def _number_claim(claim, comparison, cell):
+    row = comparison.loc[cell]
+    if not row["paper_outside_ci"]:
+        verdict = "yes"
+    elif abs(row["difference"]) <= CLOSE:
+        verdict = "close"
+    else:
+        verdict = "no"
+    return {"claim": claim, "paper": f"{100 * row['paper']:.2f} %",
+            "ours": f"{100 * row['mean']:.2f} %",
+            "95 % CI": f"[{100 * row['ci_low']:.2f}, {100 * row['ci_high']:.2f}]",
+            "reproduced": verdict}
+
+
+def scoreboard(results, confidence=0.95):
+    """Each of the paper's claims, our number, and whether it reproduced.
+
+    A published accuracy is reproduced ("yes") when it lies inside our confidence
+    interval, "close" when our mean is within half a point of it, else "no". A claim
+    about an order of models is reproduced when our means have the same order.
+
+    Parameters
+    ----------
+    results : pandas.DataFrame
+        Monte-Carlo results of all twelve models on the three formats, from
+        :func:`wallfollow.evaluation.evaluate`.
+    confidence : float, default 0.95
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per claim: ``claim``, ``paper``, ``ours``, ``95 % CI``, ``reproduced``.
+
+    Examples
+    --------
+    >>> from wallfollow.evaluation import evaluate
+    >>> results = evaluate("DT", (4, 2), n_iterations=2, cache=False, progress=False)
+    >>> scoreboard(results)["reproduced"].tolist()
+    ['yes', 'yes', '2 of 2']
+    """
+    from wallfollow.models import CLASSICAL_MODELS, DEEP_MODELS
+
+    comparison = compare_with_paper(results, confidence)
+    present = set(comparison.index)
+    rows = []
+    for n in (4, 2):
+        if ("DT", n) in present:
+            row = comparison.loc[("DT", n)]
+            rows.append({"claim": f"The decision tree is perfect on {n} sensors",
+                         "paper": "100 %", "ours": f"{100 * row['mean']:.2f} %",
+                         "95 % CI": f"[{100 * row['ci_low']:.2f}, {100 * row['ci_high']:.2f}]",
+                         "reproduced": "yes" if row["mean"] == 1.0 else "no"})
+    if ("GBC", 24) in present:
+        rows.append(_number_claim("Gradient boosting reaches 99.82 % on 24 sensors", comparison,
+                                  ("GBC", 24)))
+    on_24 = comparison.xs(24, level="n_sensors")["mean"] if 24 in comparison.index.levels[1] else None
+    if on_24 is not None and set(CLASSICAL_MODELS + DEEP_MODELS) <= set(on_24.index):
+        best = on_24.idxmax()
+        rows.append({"claim": "Gradient boosting is the best model on 24 sensors", "paper": "GBC",
+                     "ours": f"{best} ({100 * on_24[best]:.2f} %)", "95 % CI": "",
+                     "reproduced": "yes" if best == "GBC" else "no"})
+        rows.append(_number_claim("The weight-sharing DFNN reaches 98.1 % on 24 sensors",
+                                  comparison, ("DFNN-WS", 24)))
+        best_deep = on_24[list(DEEP_MODELS)].idxmax()
+        rows.append({"claim": "The weight-sharing DFNN is the best deep network on 24 sensors",
+                     "paper": "DFNN-WS", "ours": f"{best_deep} ({100 * on_24[best_deep]:.2f} %)",
+                     "95 % CI": "", "reproduced": "yes" if best_deep == "DFNN-WS" else "no"})
+        gaps = []
+        for n in (24, 4, 2):
+            means = comparison.xs(n, level="n_sensors")["mean"]
+            gaps.append(means[list(CLASSICAL_MODELS)].max() - means[list(DEEP_MODELS)].max())
+        rows.append({"claim": "The classical models beat the deep networks (best against best, "
+                              "each format)", "paper": "yes",
+                     "ours": ", ".join(f"{100 * g:+.2f}" for g in gaps) + " points (24, 4, 2)",
+                     "95 % CI": "", "reproduced": "yes" if min(gaps) > 0 else "no"})
+    inside = int((~comparison["paper_outside_ci"]).sum())
+    close = int((comparison["paper_outside_ci"] & (comparison["difference"].abs() <= CLOSE)).sum())
+    rows.append({"claim": "Every Table I cell", "paper": f"{len(comparison)} cells",
+                 "ours": f"{inside} inside our interval, {close} more within half a point",
+                 "95 % CI": "", "reproduced": f"{inside + close} of {len(comparison)}"})
+    return pd.DataFrame(rows).set_index("claim")
