@@ -9,3 +9,11 @@ parts:
       - file: book/table1
       - file: book/deep
       - file: book/tree
+  - caption: Beyond the paper
+    chapters:
+      - file: book/honest
+      - file: book/robustness
+      - file: book/closed_loop
+  - caption: Running it yourself
+    chapters:
+      - file: book/scale

@@ -22,8 +22,9 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def build(folder, environment):
     start = time.perf_counter()
-    subprocess.run(["make", "book"], cwd=folder, env=environment, check=True,
-                   stdout=subprocess.DEVNULL)
+    # -o: the shared environment counts as installed (the clone's files are all newer)
+    subprocess.run(["make", "-o", ".venv/.installed", "book"], cwd=folder, env=environment,
+                   check=True, stdout=subprocess.DEVNULL)
     return time.perf_counter() - start
 
 
@@ -36,7 +37,8 @@ def main():
         clone = folder / "book"
         subprocess.run(["git", "clone", "--quiet", str(ROOT), str(clone)], check=True)
         (clone / ".venv").symlink_to(ROOT / ".venv")
-        environment = {**os.environ, "WALLFOLLOW_CACHE": str(folder / "results")}
+        environment = {**os.environ, "WALLFOLLOW_CACHE": str(folder / "results"),
+                       "PYTHONPATH": str(clone)}  # the clone's package, not this checkout's
         scratch = build(clone, environment)
         print(f"from scratch: {scratch:.0f} s ({scratch / 60:.1f} min; target 15 min)", flush=True)
         unchanged = build(clone, environment)
