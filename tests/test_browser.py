@@ -36,17 +36,15 @@ def _pages():
                   if not skip & set(p.relative_to(SITE).parts))
 
 
+def _is_redirect(page):
+    return "http-equiv=\"Refresh\"" in (SITE / page).read_text()[:500]
+
+
 def _expected_figures(page):
-    """Plotly figures and Graphviz images that the page's executed notebook produced."""
-    notebook = EXECUTED / Path(page).with_suffix(".ipynb")
-    plots = images = 0
-    if notebook.is_file():
-        for cell in json.loads(notebook.read_text())["cells"]:
-            for output in cell.get("outputs", []):
-                data = output.get("data", {})
-                plots += "".join(data.get("text/html", [])).count('class="plotly-graph-div"')
-                images += "image/svg+xml" in data or "image/png" in data
-    return plots, images
+    """Plotly figures and images in the page as the build wrote it (before any script runs)."""
+    html = (SITE / page).read_text()
+    return html.count('class="plotly-graph-div"'), html.count('src="../_images/') + html.count(
+        'src="_images/')
 
 
 @pytest.fixture(scope="module")
@@ -85,11 +83,14 @@ def browser():
 def test_the_book_has_its_chapters():
     pages = _pages()
     assert pages, f"no built book at {SITE}: run `make book` first"
-    for chapter in ("index.html", "book/table1.html", "book/honest.html", "book/closed_loop.html"):
+    for chapter in ("book/index.html", "book/table1.html", "book/honest.html",
+                    "book/closed_loop.html"):
         assert chapter in pages
+    assert _is_redirect("index.html")  # the site's root sends readers to the landing page
+    assert _expected_figures("book/table1.html")[0] > 0
 
 
-@pytest.mark.parametrize("page", _pages() or ["index.html"])
+@pytest.mark.parametrize("page", [p for p in _pages() if not _is_redirect(p)] or ["book/index.html"])
 def test_page_loads_draws_everything_and_stays_on_its_own_host(browser, site_url, page):
     own_host = urlparse(site_url).netloc
     outside, errors, failed = [], [], []
