@@ -101,8 +101,9 @@ def test_evaluation_is_deterministic_whatever_n_jobs(tmp_path):
     kwargs = dict(n_sensors=[24, 2], n_iterations=4, random_state=1, cache=False)
     serial = evaluate(["DT", "GNB"], n_jobs=1, **kwargs)
     parallel = evaluate(["DT", "GNB"], n_jobs=2, **kwargs)
-    assert list(serial.columns) == ["model", "n_sensors", "split", "accuracy", "fit_seconds",
-                                    "predict_seconds"]
+    assert list(serial.columns) == ["model", "n_sensors", "split", "accuracy", "test_size",
+                                    "fit_seconds", "predict_seconds"]
+    assert serial.test_size.eq(546).all()
     assert len(serial) == 2 * 2 * 4
     pd.testing.assert_series_equal(serial["accuracy"], parallel["accuracy"])
     assert serial.loc[serial.model.eq("DT") & serial.n_sensors.eq(2), "accuracy"].eq(1.0).all()
