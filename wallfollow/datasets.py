@@ -88,6 +88,11 @@ class DataError(Exception):
 
     The message names the file (and, for a malformed row, its line number),
     what was found and what was expected.
+
+    Examples
+    --------
+    >>> isinstance(DataError("bad line"), Exception)
+    True
     """
 
 

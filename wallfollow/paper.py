@@ -41,6 +41,11 @@ def table1():
         Index (model short name, n_sensors); columns ``family``
         (``machine_learning`` or ``deep_learning``), ``paper_name``,
         ``paper_accuracy`` (a fraction).
+
+    Examples
+    --------
+    >>> table1().loc[("GBC", 24), "paper_accuracy"]
+    np.float64(0.9982)
     """
     wide = _read("table1.csv")
     rows = []

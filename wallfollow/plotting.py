@@ -118,6 +118,12 @@ def sensor_layout_figure(arcs=None, documented_front="US1"):
     Returns
     -------
     plotly.graph_objects.Figure
+
+    Examples
+    --------
+    >>> fig = sensor_layout_figure()
+    >>> fig.layout.polar is not None
+    True
     """
     names = list(FEATURE_NAMES[24])
     start = names.index(documented_front)
@@ -178,6 +184,13 @@ def time_series_figure(X, y, columns=None):
     y : pandas.Series
     columns : list of str, optional
         Readings to draw; default every column of ``X``.
+
+    Examples
+    --------
+    >>> from wallfollow import datasets
+    >>> X, y = datasets.load(2)
+    >>> len(time_series_figure(X, y).data) > 0
+    True
     """
     from plotly.subplots import make_subplots
 
@@ -211,6 +224,13 @@ def class_scatter_figure(X, y, x_column, y_column, max_points=None):
     x_column, y_column : str
     max_points : int, optional
         Unused points are not drawn (for speed); default all.
+
+    Examples
+    --------
+    >>> from wallfollow import datasets
+    >>> X, y = datasets.load(2)
+    >>> len(class_scatter_figure(X, y, "SD_front", "SD_left", max_points=500).data)
+    4
     """
     fig = go.Figure()
     for label in CLASSES:
@@ -233,6 +253,13 @@ def accuracy_strip_figure(results, order=None):
         Per-split results from :func:`wallfollow.evaluation.evaluate`.
     order : list of str, optional
         Model order; default as first seen.
+
+    Examples
+    --------
+    >>> toy = pd.DataFrame({"model": ["A", "A", "B", "B"], "n_sensors": 2, "split": [0, 1, 0, 1],
+    ...                     "accuracy": [0.9, 1.0, 0.8, 0.7]})
+    >>> len(accuracy_strip_figure(toy).data)
+    2
     """
     from plotly.subplots import make_subplots
 
@@ -262,6 +289,12 @@ def confusion_matrix_figure(matrix, title="Confusion matrix"):
     matrix : pandas.DataFrame
         As from :func:`wallfollow.evaluation.pooled_confusion_matrix`.
     title : str
+
+    Examples
+    --------
+    >>> matrix = pd.DataFrame(np.eye(4, dtype=int), index=list(CLASSES), columns=list(CLASSES))
+    >>> confusion_matrix_figure(matrix).data[0].type
+    'heatmap'
     """
     counts = matrix.to_numpy()
     shares = counts / np.maximum(counts.sum(axis=1, keepdims=True), 1)
@@ -282,6 +315,13 @@ def timing_figure(summary):
     ----------
     summary : pandas.DataFrame
         From :func:`wallfollow.evaluation.summarize`.
+
+    Examples
+    --------
+    >>> from wallfollow.evaluation import evaluate, summarize
+    >>> summary = summarize(evaluate(["DT", "GNB"], 2, n_iterations=2, cache=False, progress=False))
+    >>> len(timing_figure(summary).data) >= 1
+    True
     """
     table = summary.reset_index()
     fig = go.Figure()
@@ -316,6 +356,16 @@ def decision_region_figure(model, X, y, x_column, y_column, resolution=300, segm
     Returns
     -------
     plotly.graph_objects.Figure
+
+    Examples
+    --------
+    >>> from sklearn.tree import DecisionTreeClassifier
+    >>> from wallfollow import datasets
+    >>> X, y = datasets.load(2)
+    >>> tree = DecisionTreeClassifier(random_state=0).fit(X, y)
+    >>> fig = decision_region_figure(tree, X, y, "SD_front", "SD_left", resolution=50)
+    >>> fig.data[0].type
+    'heatmap'
     """
     xs = np.linspace(0, float(X[x_column].max()) * 1.02, resolution)
     ys = np.linspace(0, float(X[y_column].max()) * 1.02, resolution)
@@ -369,6 +419,13 @@ def training_curves_figure(histories):
     -------
     plotly.graph_objects.Figure
         Left the training loss, right the test accuracy (%), against epoch.
+
+    Examples
+    --------
+    >>> history = np.random.default_rng(0).uniform(size=(3, 5, 4))  # 3 splits, 5 epochs
+    >>> fig = training_curves_figure({("FNN", 2): history})
+    >>> len(fig.data)  # a band and a mean line in each of the two panels
+    4
     """
     from plotly.subplots import make_subplots
 
@@ -426,6 +483,15 @@ def rounds_figure(matches, boundaries, X, anchor=None):
         The 2-sensor readings (``SD_front``, ``SD_left``), drawn below for orientation.
     anchor : int, optional
         The chain's first sample, marked.
+
+    Examples
+    --------
+    >>> from wallfollow import datasets, timeseries
+    >>> raw, _ = datasets.load(24)
+    >>> boundaries, matches, anchor = timeseries.find_rounds(raw, return_matches=True)
+    >>> fig = rounds_figure(matches, boundaries, datasets.load(2)[0], anchor)
+    >>> len(fig.layout.shapes) == 2 * (len(boundaries) + 1)  # each cut in both panels
+    True
     """
     from plotly.subplots import make_subplots
 
@@ -463,6 +529,13 @@ def evaluation_comparison_figure(summary, order=None):
         (a fraction; the mean over that evaluation's splits).
     order : list of str, optional
         Model order, top to bottom.
+
+    Examples
+    --------
+    >>> summary = pd.DataFrame({"model": ["DT", "DT"], "n_sensors": 2,
+    ...                         "evaluation": ["Monte-Carlo", "blocked"], "accuracy": [1.0, 0.99]})
+    >>> [trace.name for trace in evaluation_comparison_figure(summary).data]
+    ['Monte-Carlo', 'blocked']
     """
     order = list(dict.fromkeys(summary["model"])) if order is None else list(order)
     formats = list(dict.fromkeys(summary["n_sensors"]))
@@ -499,6 +572,13 @@ def robustness_figure(curves, order=None):
         From :func:`wallfollow.robustness.robustness_curves`.
     order : list of str, optional
         Model order.
+
+    Examples
+    --------
+    >>> curves = pd.DataFrame({"model": "DT", "n_sensors": 2, "corruption": "noise",
+    ...                        "level": [0.0, 0.1], "draw": 0, "accuracy": [1.0, 0.8]})
+    >>> robustness_figure(curves).data[0].y.tolist()
+    [100.0, 80.0]
     """
     from plotly.subplots import make_subplots
 
@@ -552,6 +632,13 @@ def trajectory_figure(runs, title="Where each controller drove"):
     runs : dict
         ``{label: SimulationResult}`` from :func:`wallfollow.simulation.simulate`,
         all in one room.
+
+    Examples
+    --------
+    >>> from wallfollow import simulation
+    >>> run = simulation.simulate(lambda f: np.zeros(len(f), int), 2, seconds=2)
+    >>> len(trajectory_figure({"straight on": run}).data)  # walls, 4 actions, contacts
+    6
     """
     labels = list(runs)
     room = runs[labels[0]].room
@@ -599,6 +686,13 @@ def run_animation_figure(run, label="", frame_seconds=1.0, trail_seconds=10.0):
     frame_seconds : float, default 1
         Time between frames (the slider's step).
     trail_seconds : float, default 10
+
+    Examples
+    --------
+    >>> from wallfollow import simulation
+    >>> run = simulation.simulate(lambda f: np.zeros(len(f), int), 2, seconds=5)
+    >>> len(run_animation_figure(run, "straight on").frames)
+    5
     """
     from wallfollow.simulation import ROBOT_RADIUS
 

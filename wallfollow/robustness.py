@@ -65,6 +65,11 @@ def fail_sensors(raw, sensors, mode="max"):
     """Readings with the given sensors (positions 0 .. 23) failed for every sample.
 
     ``mode`` is ``"max"`` (the sensor reads :data:`MAX_RANGE`) or ``"zero"``.
+
+    Examples
+    --------
+    >>> fail_sensors(np.full((1, 24), 2.0), [12], mode="max")[0, 12]
+    np.float64(5.0)
     """
     value = {"max": MAX_RANGE, "zero": 0.0}.get(mode)
     if value is None:

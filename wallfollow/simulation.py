@@ -79,6 +79,12 @@ class Room:
     start : (x, y, heading)
         Start pose, heading in radians.
     checkpoint_offset, checkpoint_radius : float, default 0.7 and 1.0
+
+    Examples
+    --------
+    >>> room = Room("box", ((0, 0), (4, 0), (4, 4), (0, 4)), start=(2.0, 0.7, math.pi))
+    >>> room.segments.shape, room.checkpoints.shape
+    ((4, 2, 2), (4, 2))
     """
 
     name: str
@@ -210,6 +216,12 @@ class SimulationResult:
     collisions : int
         Times the robot's disc touched a wall (each contact counted once).
     room : Room
+
+    Examples
+    --------
+    >>> run = simulate(lambda features: np.zeros(len(features), int), 2, seconds=3)
+    >>> run.poses.shape, run.actions.shape, run.readings.shape
+    ((28, 3), (27,), (27, 24))
     """
 
     poses: np.ndarray
@@ -308,6 +320,12 @@ def simulate(controller, n_sensors, room=None, seconds=120, seed=0, *, noise=0.0
     Returns
     -------
     SimulationResult
+
+    Examples
+    --------
+    >>> run = simulate(lambda features: np.full(len(features), 2), 2, seconds=10)  # spin
+    >>> run.laps, run.collisions
+    (0, 0)
     """
     from wallfollow import robustness
 

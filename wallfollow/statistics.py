@@ -36,7 +36,13 @@ __all__ = ["TTestResult", "compare_models", "corrected_resampled_ttest"]
 class TTestResult:
     """A paired test's result: ``statistic`` (t), two-sided ``pvalue``, ``df``,
     ``mean`` and ``std`` of the differences, ``effect_size`` (mean over std,
-    Cohen's d for paired samples)."""
+    Cohen's d for paired samples).
+
+    Examples
+    --------
+    >>> corrected_resampled_ttest([0.01, 0.03], 9, 1).df
+    1
+    """
 
     statistic: float
     pvalue: float

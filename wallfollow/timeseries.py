@@ -112,6 +112,12 @@ def find_rounds(raw, anchor_search=300, window=90, step=6, return_matches=False)
         Only with ``return_matches``.
     anchor : int
         Only with ``return_matches``.
+
+    Examples
+    --------
+    >>> from wallfollow import datasets
+    >>> find_rounds(datasets.load(24)[0])
+    [1053, 1958, 2944, 3781, 4698]
     """
     typical = float(lap_matches(raw, window=window, step=step)["lap"].median())
     matches = lap_matches(raw, int(0.75 * typical), int(1.25 * typical), window, step)
