@@ -28,6 +28,7 @@ __all__ = [
     "accuracy_strip_figure",
     "class_counts_figure",
     "class_scatter_figure",
+    "confusion_matrices_figure",
     "confusion_matrix_figure",
     "decision_region_figure",
     "evaluation_comparison_figure",
@@ -280,6 +281,16 @@ def accuracy_strip_figure(results, order=None):
     return _layout(fig, "Accuracy on each of the Monte-Carlo splits", height=480)
 
 
+def _confusion_heatmap(matrix, visible=True):
+    counts = matrix.to_numpy()
+    shares = counts / np.maximum(counts.sum(axis=1, keepdims=True), 1)
+    text = [[f"{c}<br>{s:.1%}" for c, s in zip(row_c, row_s)] for row_c, row_s in zip(counts, shares)]
+    return go.Heatmap(z=shares, x=list(matrix.columns), y=list(matrix.index), text=text,
+                      texttemplate="%{text}", colorscale="Blues", zmin=0, zmax=1, visible=visible,
+                      colorbar=dict(title="row share"),
+                      hovertemplate="true %{y}<br>predicted %{x}<br>%{text}<extra></extra>")
+
+
 def confusion_matrix_figure(matrix, title="Confusion matrix"):
     """Heat map of a confusion matrix (rows true, columns predicted), with counts
     and each row's shares.
@@ -296,16 +307,40 @@ def confusion_matrix_figure(matrix, title="Confusion matrix"):
     >>> confusion_matrix_figure(matrix).data[0].type
     'heatmap'
     """
-    counts = matrix.to_numpy()
-    shares = counts / np.maximum(counts.sum(axis=1, keepdims=True), 1)
-    text = [[f"{c}<br>{s:.1%}" for c, s in zip(row_c, row_s)] for row_c, row_s in zip(counts, shares)]
-    fig = go.Figure(go.Heatmap(z=shares, x=list(matrix.columns), y=list(matrix.index), text=text,
-                               texttemplate="%{text}", colorscale="Blues", zmin=0, zmax=1,
-                               colorbar=dict(title="row share"),
-                               hovertemplate="true %{y}<br>predicted %{x}<br>%{text}<extra></extra>"))
+    fig = go.Figure(_confusion_heatmap(matrix))
     fig.update_yaxes(autorange="reversed", title_text="true action")
     fig.update_xaxes(title_text="predicted action")
     return _layout(fig, title, height=460)
+
+
+def confusion_matrices_figure(matrices, title="Confusion matrix of"):
+    """Several confusion matrices in one figure; a dropdown picks which one is shown.
+
+    Parameters
+    ----------
+    matrices : dict
+        ``{label: matrix}``, each as from :func:`wallfollow.evaluation.pooled_confusion_matrix`.
+    title : str
+        The label is appended.
+
+    Examples
+    --------
+    >>> eye = pd.DataFrame(np.eye(4, dtype=int), index=list(CLASSES), columns=list(CLASSES))
+    >>> fig = confusion_matrices_figure({"DT, 2 sensors": eye, "GNB, 2 sensors": 2 * eye})
+    >>> [trace.visible for trace in fig.data], len(fig.layout.updatemenus[0].buttons)
+    ([True, False], 2)
+    """
+    labels = list(matrices)
+    fig = go.Figure([_confusion_heatmap(matrices[label], visible=k == 0)
+                     for k, label in enumerate(labels)])
+    buttons = [dict(label=label, method="update",
+                    args=[{"visible": [j == k for j in range(len(labels))]},
+                          {"title": f"{title} {label}"}]) for k, label in enumerate(labels)]
+    fig.update_layout(updatemenus=[dict(buttons=buttons, x=1.0, xanchor="right", y=1.18,
+                                        yanchor="top")])
+    fig.update_yaxes(autorange="reversed", title_text="true action")
+    fig.update_xaxes(title_text="predicted action")
+    return _layout(fig, f"{title} {labels[0]}", height=480)
 
 
 def timing_figure(summary):
