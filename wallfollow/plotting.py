@@ -500,7 +500,7 @@ def training_curves_figure(histories):
 
 
 #: One colour per model: the classical models from ColorBrewer's Set1, the networks as
-#: :data:`NETWORK_COLORS`.
+#: :data:`NETWORK_COLORS` (line figures draw the networks dashed, to tell them apart).
 MODEL_COLORS = {"DT": "#e41a1c", "GBC": "#377eb8", "RFC": "#4daf4a", "LDA": "#984ea3",
                 "SVM": "#ff7f00", "KNN": "#a65628", "GNB": "#f781bf", **NETWORK_COLORS}
 
@@ -549,8 +549,9 @@ def rounds_figure(matches, boundaries, X, anchor=None):
             color="#d62728", width=1, dash="dot" if is_anchor else "solid"))
     fig.update_xaxes(title_text="time (s)", row=2, col=1)
     fig.update_yaxes(title_text="lap (samples)", row=1, col=1)
+    fig.update_layout(legend=dict(orientation="h", x=0.0, y=-0.12))
     return _layout(fig, f"{len(boundaries) + 1} rounds: cut where the readings repeat "
-                        "(red lines; dotted: the chain's start)", height=560)
+                        "(red lines; dotted: the chain's start)", height=600)
 
 
 def evaluation_comparison_figure(summary, order=None):
@@ -635,7 +636,8 @@ def robustness_figure(curves, order=None):
                 fig.add_trace(go.Scatter(
                     x=line.index, y=100 * line.to_numpy(), mode="lines+markers", name=model,
                     legendgroup=model, showlegend=column == 1, visible=corruption == corruptions[0],
-                    line=dict(color=MODEL_COLORS.get(model, "#555555"), width=2),
+                    line=dict(color=MODEL_COLORS.get(model, "#555555"), width=2,
+                              dash="dash" if model in NETWORK_COLORS else "solid"),
                     marker=dict(size=5),
                     hovertemplate=f"{model}, {n} sensors: %{{y:.1f}}% at %{{x}}<extra></extra>"),
                     row=1, col=column)
@@ -700,14 +702,14 @@ def trajectory_figure(runs, title="Where each controller drove"):
     def summary(label):
         return f"{label}: {runs[label].laps} laps, {runs[label].collisions} collisions"
 
-    buttons = [dict(label=label, method="update",
-                    args=[{"visible": [v is None or v == label for v in visibility]},
-                          {"title": f"{title}. {summary(label)}"}]) for label in labels]
+    buttons = [dict(label=summary(label), method="update",
+                    args=[{"visible": [v is None or v == label for v in visibility]}])
+               for label in labels]
     fig.update_layout(updatemenus=[dict(buttons=buttons, x=1.0, xanchor="right", y=1.15,
                                         yanchor="top")])
     fig.update_yaxes(scaleanchor="x", scaleratio=1, title_text="y (m)")
     fig.update_xaxes(title_text="x (m)")
-    return _layout(fig, f"{title}. {summary(labels[0])}", height=560)
+    return _layout(fig, title, height=560)
 
 
 def run_animation_figure(run, label="", frame_seconds=1.0, trail_seconds=10.0):
