@@ -39,8 +39,18 @@ _static/plotly.min.js: $(STAMP)
 	mkdir -p _static
 	cp "$$($(BIN)/python -c 'import plotly, pathlib; print(pathlib.Path(plotly.__file__).parent / "package_data" / "plotly.min.js")')" $@
 
+# jupyter-cache re-executes a notebook only when its code cells change. A chapter's outputs also
+# depend on the package and the pinned libraries, so when those change every chapter is
+# executed again (the evaluations still come from the package's own result cache).
+PACKAGE_KEY = $(shell cat wallfollow/*.py wallfollow/paper_data/* requirements.txt | sha256sum | cut -c1-16)
+
 book: $(STAMP) dot data _static/plotly.min.js
-	WALLFOLLOW_BOOK_BUILD=1 WALLFOLLOW_NO_PROGRESS=1 $(BIN)/jupyter-book build . $(JUPYTER_BOOK_FLAGS)
+	@all=""; if [ "$$(cat _build/.package-key 2>/dev/null)" != "$(PACKAGE_KEY)" ] && [ -d _build/.jupyter_cache ]; then \
+	  echo "the package or the pins changed since the last build: executing every chapter again"; \
+	  rm -rf _build/.jupyter_cache; all="--all"; fi; \
+	echo "jupyter-book build . $(JUPYTER_BOOK_FLAGS) $$all"; \
+	WALLFOLLOW_BOOK_BUILD=1 WALLFOLLOW_NO_PROGRESS=1 $(BIN)/jupyter-book build . $(JUPYTER_BOOK_FLAGS) $$all
+	@echo $(PACKAGE_KEY) > _build/.package-key
 	@echo "The book is in _build/html/index.html"
 
 test: $(STAMP) dot
