@@ -754,12 +754,14 @@ def run_animation_figure(run, label="", frame_seconds=1.0, trail_seconds=10.0):
     fig = go.Figure(data=[_walls_trace(run.room)] + traces(0),
                     frames=[go.Frame(data=traces(i), traces=[1, 2, 3], name=str(i)) for i in moments])
     slider = dict(active=0, currentvalue=dict(prefix="t = ", suffix=" s"), pad=dict(t=40),
+                  x=0.16, len=0.84, y=0.0, yanchor="top",
                   steps=[dict(method="animate", label=f"{i / SAMPLING_RATE_HZ:.0f}",
                               args=[[str(i)], dict(mode="immediate", frame=dict(duration=0,
                                                                                 redraw=False),
                                                    transition=dict(duration=0))])
                          for i in moments])
-    play = dict(type="buttons", showactive=False, x=0.0, y=1.12, xanchor="left",
+    play = dict(type="buttons", showactive=False, direction="left", x=0.0, xanchor="left",
+                y=0.0, yanchor="top", pad=dict(t=75),
                 buttons=[dict(label="play", method="animate",
                               args=[None, dict(frame=dict(duration=100, redraw=False),
                                                fromcurrent=True, transition=dict(duration=0))]),
