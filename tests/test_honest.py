@@ -92,6 +92,8 @@ def test_networks_train_vectorised_on_unequal_blocks():
     assert results.test_size.tolist() == [1819, 1819, 1818]
     assert extras["FNN", 2]["history"].shape == (3, 2, 4)
     single = network.fit(*_block_data(0, gap=20)).predict(_block_data(0, gap=20, test=True))
+    # The evaluator trains in a single-threaded worker and this fit runs in-process, so float
+    # rounding may flip a rare prediction; a split put back in the wrong place would not agree.
     assert np.mean(np.asarray(single) == predictions["FNN", 2][0]) > 0.99
 
 
