@@ -125,7 +125,7 @@ def test_fast_batch_norm_of_the_weight_sharing_layer_equals_the_direct_one():
     params[0]["b"] = jnp.arange(5.0)
     x = jax.random.normal(jax.random.PRNGKey(3), (32, 5)) * 2 + 1
     _, new_state = deep._apply(params, state, x, architecture="DFNN-WS", sequence="single-step",
-                               dropout=0.0, batch_norm=True, train=True, key=jax.random.PRNGKey(4))
+                               dropout=0.0, batch_norm=True, train=True, keep=None)
     layer = params[0]
     h = weight_sharing(layer["w"], layer["b"], x).reshape(32, 25)
     expected_mean = 0.01 * h.mean(axis=0)  # running mean starts at 0, momentum 0.99
@@ -137,3 +137,24 @@ def test_fast_batch_norm_of_the_weight_sharing_layer_equals_the_direct_one():
     second = params[1]
     z = direct @ second["w"] + second["b"]
     assert np.allclose(new_state[1]["mean"], 0.01 * z.mean(axis=0), atol=1e-4)
+
+
+def test_the_heaviest_network_trains_its_splits_as_two_programs():
+    """DFNN-WS on 24 sensors is split in two programs so that both cores share it; the
+    programs depend on the cell alone, and the predictions are those of one program."""
+    X, y = datasets.load(24)
+    X, y = X.to_numpy(), y.cat.codes.to_numpy()
+    splits = monte_carlo_splits(len(X), n_iterations=5)
+    heavy = {"n": 24, "estimator": make_model("DFNN-WS")}
+    tasks = evaluation._vectorised_tasks(heavy, splits)
+    assert [positions for positions, _ in tasks] == [[0, 1, 2], [3, 4]]
+    light = evaluation._vectorised_tasks({"n": 2, "estimator": make_model("DFNN-WS")}, splits)
+    assert [positions for positions, _ in light] == [[0, 1, 2, 3, 4]]
+    assert tasks[0][1] > light[0][1]  # the cost estimate orders the work
+
+    net = make_model("DFNN-WS").set_params(epochs=1)
+    _, predictions, _ = evaluation.evaluate({"DFNN-WS": net}, 24, n_iterations=5, cache=False,
+                                            n_jobs=2, return_predictions=True)
+    together = net.fit_predict_splits(X, y, splits)[0]
+    # worker processes and this one may round differently: allow a rare flipped prediction
+    assert np.mean(predictions["DFNN-WS", 24] == together) > 0.99

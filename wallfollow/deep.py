@@ -46,7 +46,8 @@ from functools import lru_cache, partial
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin
 
-__all__ = ["ARCHITECTURES", "DeepClassifier", "layer_sizes", "make_network", "weight_sharing"]
+__all__ = ["ARCHITECTURES", "DeepClassifier", "layer_sizes", "make_network", "multiply_adds",
+           "weight_sharing"]
 
 #: Hidden layers of each network: ("ws", None) is the weight-sharing layer,
 #: ("dense", k) a dense layer of k units, ("gru", k) / ("lstm", k) a recurrent one.
@@ -101,6 +102,35 @@ def layer_sizes(architecture, n_features, sequence="single-step"):
             width = units
     layers.append(("softmax", (N_CLASSES,)))
     return layers
+
+
+def multiply_adds(architecture, n_features, sequence="single-step"):
+    """Multiply-adds of one sample's forward pass through the network's weights.
+
+    A rough measure of a network's training cost per sample, used to share the
+    vectorised trainings out among worker processes.
+
+    Examples
+    --------
+    >>> multiply_adds("DFNN-WS", 24)  # 576 units, then 576 x 16 + 16 x 8 + 8 x 4 + 4 x 4
+    9968
+    >>> multiply_adds("FNN", 2)
+    96
+    """
+    total, width = 0, n_features
+    for kind, units in ARCHITECTURES[architecture]:
+        if kind == "ws":
+            width = n_features ** 2
+            total += width
+        elif kind == "dense":
+            total += width * units
+            width = units
+        else:
+            steps, per_step = _sequence_shape(n_features, sequence)
+            gates = 3 if kind == "gru" else 4
+            total += steps * (per_step + units) * gates * units
+            width = units
+    return total + width * N_CLASSES
 
 
 def _sequence_shape(n_features, sequence):
@@ -213,21 +243,44 @@ def _recurrent(kind, layer, sequence_input, units):
     return h
 
 
-def _apply(params, state, x, *, architecture, sequence, dropout, batch_norm, train, key):
-    """Forward pass; returns (logits, new batch-norm state)."""
+def _dropout_widths(architecture, n_features):
+    """Number of units of each hidden layer, the layers that dropout follows."""
+    widths = []
+    for kind, units in ARCHITECTURES[architecture]:
+        widths.append(n_features ** 2 if kind == "ws" else units)
+    return widths
+
+
+def _apply(params, state, x, *, architecture, sequence, dropout, batch_norm, train, keep):
+    """Forward pass; returns (logits, new batch-norm state).
+
+    ``keep``: in training with dropout, a boolean array (batch, sum of the hidden widths)
+    of the units that dropout keeps, the hidden layers' masks side by side; else None.
+    """
     import jax
     import jax.numpy as jnp
 
     new_state = []
     h = x
     n_features = x.shape[-1]
+    offsets = np.cumsum([0] + _dropout_widths(architecture, n_features))
+    dropped = train and dropout > 0
+
+    def drop(h, index):  # inverted dropout with this layer's slice of the masks
+        mask = keep[:, offsets[index]:offsets[index + 1]].reshape(h.shape)
+        return jnp.where(mask, h / (1 - dropout), 0.0)
+
     for index, ((kind, units), layer, stats) in enumerate(
             zip(ARCHITECTURES[architecture], params, state)):
         if kind == "ws" and batch_norm and train:
             # The layer is affine in each input column, so its batch statistics follow from
-            # the input's: mean_ij = w_i mu_j + b_i and var_ij = w_i^2 var_j. Computing them
-            # that way (n + n values instead of reductions over n^2 columns) is the same
-            # batch normalisation, and the network's most expensive step on 24 sensors.
+            # the input's: mean_ij = w_i mu_j + b_i and var_ij = w_i^2 var_j. The normalised
+            # output is then one scale per unit times the centred input,
+            #   (w_i (x_j - mu_j)) / sqrt(w_i^2 var_j + eps) * gamma_ij + beta_ij,
+            # the same batch normalisation in n + n reductions and one pass over the n x n
+            # units (b_i cancels). The units stay an (n, n) array until the next layer's
+            # product: flattened, XLA's fused loop indexes the input modulo n and runs
+            # several times slower (this layer is the network's most expensive on 24 sensors).
             w, b = layer["w"], layer["b"]
             mu, var_x = h.mean(axis=0), h.var(axis=0)
             mean = (w[:, None] * mu[None, :] + b[:, None]).reshape(-1)
@@ -235,15 +288,19 @@ def _apply(params, state, x, *, architecture, sequence, dropout, batch_norm, tra
             new_state.append({
                 "mean": _BN_MOMENTUM * stats["mean"] + (1 - _BN_MOMENTUM) * mean,
                 "var": _BN_MOMENTUM * stats["var"] + (1 - _BN_MOMENTUM) * var})
-            centred = weight_sharing(w, jnp.zeros_like(b), h - mu).reshape(h.shape[0], -1)
-            h = centred / jnp.sqrt(var + _BN_EPSILON) * layer["gamma"] + layer["beta"]
+            square = (n_features, n_features)
+            scale = w[:, None] * layer["gamma"].reshape(square) / jnp.sqrt(
+                w[:, None] ** 2 * var_x[None, :] + _BN_EPSILON)
+            h = (h - mu)[:, None, :] * scale[None] + layer["beta"].reshape(square)
             h = jax.nn.relu(h)
-            if dropout > 0:
-                keep = jax.random.bernoulli(jax.random.fold_in(key, index), 1 - dropout, h.shape)
-                h = jnp.where(keep, h / (1 - dropout), 0.0)
+            if dropped:
+                h = drop(h, index)
             continue
         if kind == "ws":
             h = weight_sharing(layer["w"], layer["b"], h).reshape(h.shape[0], n_features ** 2)
+        elif kind == "dense" and h.ndim == 3:  # after the weight-sharing layer, in training
+            h = jnp.einsum("sij,ijk->sk", h, layer["w"].reshape(h.shape[1], h.shape[2], -1))
+            h = h + layer["b"]
         elif kind == "dense":
             h = h @ layer["w"] + layer["b"]
         else:
@@ -263,9 +320,8 @@ def _apply(params, state, x, *, architecture, sequence, dropout, batch_norm, tra
             new_state.append(stats)
         if kind in ("ws", "dense"):
             h = jax.nn.relu(h)
-        if train and dropout > 0:
-            keep = jax.random.bernoulli(jax.random.fold_in(key, index), 1 - dropout, h.shape)
-            h = jnp.where(keep, h / (1 - dropout), 0.0)
+        if dropped:
+            h = drop(h, index)
     out = params[-1]
     return h @ out["w"] + out["b"], new_state
 
@@ -308,6 +364,7 @@ def _programs(config, n_features, n_train):
                       dropout=config.dropout, batch_norm=config.batch_norm)
     optimizer = _optimizer(config)
     n_batches = n_train // config.batch_size
+    dropout_units = sum(_dropout_widths(config.architecture, n_features))
     base_key = jax.random.PRNGKey(config.random_state)
 
     # The parameters travel as one flat vector: the optimiser's update is then a
@@ -323,8 +380,8 @@ def _programs(config, n_features, n_train):
         flat, _ = ravel_pytree(params)
         return flat, state, optimizer.init(flat)
 
-    def loss_fn(flat, state, xb, yb, key):
-        logits, new_state = forward(unravel(flat), state, xb, train=True, key=key)
+    def loss_fn(flat, state, xb, yb, keep):
+        logits, new_state = forward(unravel(flat), state, xb, train=True, keep=keep)
         loss = optax.softmax_cross_entropy_with_integer_labels(logits, yb).mean()
         correct = (logits.argmax(-1) == yb).mean()
         return loss, (new_state, correct)
@@ -334,26 +391,30 @@ def _programs(config, n_features, n_train):
         epoch_key = jax.random.fold_in(jax.random.fold_in(base_key, 1), epoch)
         order = jax.random.permutation(jax.random.fold_in(epoch_key, 0), n_train)
         batches = order[: n_batches * config.batch_size].reshape(n_batches, config.batch_size)
+        # The whole epoch's dropout masks in one draw: one call of the random generator
+        # instead of two per layer and batch, each a loop of its own on the CPU.
+        keep = None
+        if config.dropout > 0:
+            keep = jax.random.bernoulli(jax.random.fold_in(epoch_key, 1), 1 - config.dropout,
+                                        (n_batches, config.batch_size, dropout_units))
 
-        def step(inner, batch_and_index):
+        def step(inner, batch_and_keep):
             params, state, opt_state = inner
-            batch, index = batch_and_index
-            key = jax.random.fold_in(epoch_key, index + 1)
+            batch, keep = batch_and_keep
             (loss, (state, correct)), grads = jax.value_and_grad(loss_fn, has_aux=True)(
-                params, state, X[batch], y[batch], key)
+                params, state, X[batch], y[batch], keep)
             updates, opt_state = optimizer.update(grads, opt_state, params)
             params = optax.apply_updates(params, updates)
             return (params, state, opt_state), (loss, correct)
 
         carry, (losses, correct) = jax.lax.scan(step, (params, state, opt_state),
-                                                (batches, jnp.arange(n_batches)),
-                                                unroll=_UNROLL)
+                                                (batches, keep), unroll=_UNROLL)
         return carry, (losses.mean(), correct.mean())
 
     def train_chunk(carry, X, y, X_test, y_test, first_epoch, n_epochs):
         def body(carry, epoch):
             carry, (loss, accuracy) = run_epoch(carry, epoch, X, y)
-            logits, _ = forward(unravel(carry[0]), carry[1], X_test, train=False, key=None)
+            logits, _ = forward(unravel(carry[0]), carry[1], X_test, train=False, keep=None)
             test_loss = optax.softmax_cross_entropy_with_integer_labels(logits, y_test).mean()
             test_accuracy = (logits.argmax(-1) == y_test).mean()
             return carry, jnp.stack([loss, accuracy, test_loss, test_accuracy])
@@ -361,7 +422,7 @@ def _programs(config, n_features, n_train):
         return jax.lax.scan(body, carry, first_epoch + jnp.arange(n_epochs))
 
     def predict_logits(carry, X):
-        logits, _ = forward(unravel(carry[0]), carry[1], X, train=False, key=None)
+        logits, _ = forward(unravel(carry[0]), carry[1], X, train=False, keep=None)
         return logits
 
     vinit = jax.jit(jax.vmap(init))

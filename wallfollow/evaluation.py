@@ -399,6 +399,31 @@ def _shape_groups(splits):
     return list(groups.values())
 
 
+#: Networks with more multiply-adds per sample than this (the weight-sharing DFNN on 24
+#: sensors) train each group of splits as two programs of half the splits, so that the
+#: heaviest cell does not keep one core busy long after the other has run out of work.
+#: The rule depends on the cell alone, never on ``n_jobs``: the same programs, the same
+#: arithmetic, on any number of cores.
+_HEAVY_MULTIPLY_ADDS = 4096
+
+
+def _vectorised_tasks(cell, splits):
+    """(positions, estimated cost) of the programs that train one cell's splits."""
+    from .deep import multiply_adds
+
+    estimator = cell["estimator"]
+    try:
+        work = multiply_adds(estimator.architecture, cell["n"], estimator.sequence)
+    except (AttributeError, KeyError):  # another vectorised estimator: no estimate
+        work = 1
+    tasks = []
+    for positions in _shape_groups(splits):
+        pieces = 2 if work > _HEAVY_MULTIPLY_ADDS and len(positions) > 1 else 1
+        for part in np.array_split(np.asarray(positions), pieces):
+            tasks.append((part.tolist(), work * len(part)))
+    return tasks
+
+
 def _merge_groups(parts, n_splits):
     """Put the groups' outputs back in split order."""
     predictions, fit_seconds, predict_seconds = [None] * n_splits, np.zeros(n_splits), np.zeros(n_splits)
@@ -425,8 +450,8 @@ def _run_vectorised(cells, data, n_jobs, progress, backend):
         return
     import jax
 
-    tasks = [(c, positions) for c, cell in enumerate(cells)
-             for positions in _shape_groups(data[cell["n"]][2])]
+    tasks = [(c, positions, cost) for c, cell in enumerate(cells)
+             for positions, cost in _vectorised_tasks(cell, data[cell["n"]][2])]
     parts = {c: [] for c in range(len(cells))}
 
     def finished(c, positions, output):
@@ -436,7 +461,7 @@ def _run_vectorised(cells, data, n_jobs, progress, backend):
         return None
 
     if jax.default_backend() != "cpu":
-        for c, positions in tasks:
+        for c, positions, _ in tasks:
             X, y, splits = data[cells[c]["n"]]
             output = cells[c]["estimator"].fit_predict_splits(
                 X, y, [splits[i] for i in positions], progress=_progress_enabled(progress))
@@ -447,20 +472,20 @@ def _run_vectorised(cells, data, n_jobs, progress, backend):
     from joblib import cpu_count
 
     workers = min(len(tasks), cpu_count() if n_jobs in (None, -1) else max(1, n_jobs))
-    # heaviest first (most features, then most splits), so that the workers finish together
-    tasks.sort(key=lambda task: (-data[cells[task[0]]["n"]][0].shape[1], -len(task[1])))
+    # heaviest first, so that the workers finish together (longest processing time first)
+    tasks.sort(key=lambda task: -task[2])
     jobs = [delayed(_vectorised_worker)(cells[c]["estimator"], data[cells[c]["n"]][0],
                                         data[cells[c]["n"]][1],
                                         [data[cells[c]["n"]][2][i] for i in positions],
                                         _progress_enabled(progress) and workers == 1)
-            for c, positions in tasks]
+            for c, positions, _ in tasks]
     with _backend(backend or "loky"):
         outputs = Parallel(n_jobs=workers, return_as="generator")(jobs)
         if _progress_enabled(progress) and workers > 1:
             from tqdm.auto import tqdm
 
             outputs = tqdm(outputs, total=len(jobs), desc="networks", leave=False)
-        for (c, positions), output in zip(tasks, outputs):
+        for (c, positions, _), output in zip(tasks, outputs):
             done = finished(c, positions, output)
             if done:
                 yield done
