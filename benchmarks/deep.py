@@ -15,8 +15,8 @@ splits one after another.
 2. The whole deep half as the book runs it: ``evaluate(DEEP_MODELS, n_jobs=2)``, without the
    cache (networks side by side in worker processes).
 3. With ``--scaling``: what two worker processes deliver on this machine. The same vectorised
-   training (FNN on 24 sensors, 50 splits, ``--short`` epochs) runs alone, then twice at once in
-   two processes; the ratio of the work done per second is the parallel speed-up available to
+   training (``--scaling-cell``, default FNN on 24 sensors, 50 splits, ``--short`` epochs) runs
+   alone, then twice at once in two processes; the ratio of the work done per second is the parallel speed-up available to
    part 2 (2.0 on two independent cores).
 """
 
@@ -44,27 +44,28 @@ def seconds_per_epoch(run, short, long):
     return max(times[1] - times[0], 1e-9) / (long - short)
 
 
-def _train_fnn_24(epochs):
+def _train_cell(name, n_sensors, epochs):
     os.environ["XLA_FLAGS"] = "--xla_cpu_multi_thread_eigen=false"
-    X, y = datasets.load(24)
+    X, y = datasets.load(n_sensors)
     X, y = X.to_numpy(), y.cat.codes.to_numpy()
     splits = monte_carlo_splits(len(X), 50)
-    make_model("FNN").set_params(epochs=epochs).fit_predict_splits(X, y, splits)  # compile
+    make_model(name).set_params(epochs=epochs).fit_predict_splits(X, y, splits)  # compile
     start = time.perf_counter()
-    make_model("FNN").set_params(epochs=epochs).fit_predict_splits(X, y, splits)
+    make_model(name).set_params(epochs=epochs).fit_predict_splits(X, y, splits)
     return time.perf_counter() - start
 
 
-def parallel_scaling(epochs):
+def parallel_scaling(name, n_sensors, epochs):
     """Seconds of one training alone and of two at once; the parallel speed-up."""
     from concurrent.futures import ProcessPoolExecutor
     import multiprocessing
 
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(1, mp_context=context) as pool:
-        alone = pool.submit(_train_fnn_24, epochs).result()
+        alone = pool.submit(_train_cell, name, n_sensors, epochs).result()
     with ProcessPoolExecutor(2, mp_context=context) as pool:
-        both = [f.result() for f in [pool.submit(_train_fnn_24, epochs) for _ in range(2)]]
+        both = [f.result() for f in
+                [pool.submit(_train_cell, name, n_sensors, epochs) for _ in range(2)]]
     return alone, both, 2 * alone / max(both)
 
 
@@ -81,10 +82,13 @@ def main():
                         help="only time the cells and the speed-up (part 1)")
     parser.add_argument("--scaling", action="store_true",
                         help="also measure what two worker processes deliver (part 3)")
+    parser.add_argument("--scaling-cell", default="FNN/24",
+                        help="the network/format that part 3 trains (default FNN/24)")
     arguments = parser.parse_args()
     if arguments.scaling:
-        alone, both, speedup = parallel_scaling(arguments.short)
-        print(f"FNN/24, {arguments.short} epochs x 50 splits: {alone:.1f} s alone, "
+        name, n_sensors = arguments.scaling_cell.split("/")
+        alone, both, speedup = parallel_scaling(name, int(n_sensors), arguments.short)
+        print(f"{arguments.scaling_cell}, {arguments.short} epochs x 50 splits: {alone:.1f} s alone, "
               f"{both[0]:.1f} s and {both[1]:.1f} s two at once: parallel speed-up "
               f"{speedup:.2f} of 2", flush=True)
     models = arguments.models.split(",")
