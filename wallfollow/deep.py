@@ -391,8 +391,9 @@ def _programs(config, n_features, n_train):
         epoch_key = jax.random.fold_in(jax.random.fold_in(base_key, 1), epoch)
         order = jax.random.permutation(jax.random.fold_in(epoch_key, 0), n_train)
         batches = order[: n_batches * config.batch_size].reshape(n_batches, config.batch_size)
-        # The whole epoch's dropout masks in one draw: one call of the random generator
-        # instead of two per layer and batch, each a loop of its own on the CPU.
+        # The whole epoch's dropout masks in one draw (all batches, all hidden layers side
+        # by side): one call of the random generator per epoch instead of two per layer
+        # and batch.
         keep = None
         if config.dropout > 0:
             keep = jax.random.bernoulli(jax.random.fold_in(epoch_key, 1), 1 - config.dropout,
