@@ -16,8 +16,8 @@ splits one after another.
    cache (networks side by side in worker processes).
 3. With ``--scaling``: what two worker processes deliver on this machine. The same vectorised
    training (``--scaling-cell``, default FNN on 24 sensors, 50 splits, ``--short`` epochs) runs
-   alone, then twice at once in two processes; the ratio of the work done per second is the parallel speed-up available to
-   part 2 (2.0 on two independent cores).
+   alone, then twice at once in two processes; the ratio of the work done per second is the
+   parallel speed-up available to part 2 (2.0 on two independent cores).
 """
 
 import argparse
@@ -28,6 +28,7 @@ import numpy as np
 import pandas as pd
 
 from wallfollow import DEEP_MODELS, datasets, evaluate, make_model, monte_carlo_splits
+from wallfollow.evaluation import _XLA_FLAGS  # the flags of the evaluator's workers
 
 TARGET_SECONDS = 600
 TARGET_SPEEDUP = 20
@@ -44,11 +45,16 @@ def seconds_per_epoch(run, short, long):
     return max(times[1] - times[0], 1e-9) / (long - short)
 
 
-def _train_cell(name, n_sensors, epochs):
-    os.environ["XLA_FLAGS"] = "--xla_cpu_multi_thread_eigen=false"
+def _cell_data(n_sensors, n_iterations):
+    """Features, class codes and Monte-Carlo splits of one format, as the evaluator uses them."""
     X, y = datasets.load(n_sensors)
     X, y = X.to_numpy(), y.cat.codes.to_numpy()
-    splits = monte_carlo_splits(len(X), 50)
+    return X, y, monte_carlo_splits(len(X), n_iterations)
+
+
+def _train_cell(name, n_sensors, epochs):
+    os.environ["XLA_FLAGS"] = _XLA_FLAGS
+    X, y, splits = _cell_data(n_sensors, 50)
     make_model(name).set_params(epochs=epochs).fit_predict_splits(X, y, splits)  # compile
     start = time.perf_counter()
     make_model(name).set_params(epochs=epochs).fit_predict_splits(X, y, splits)
@@ -88,19 +94,16 @@ def main():
     if arguments.scaling:
         name, n_sensors = arguments.scaling_cell.split("/")
         alone, both, speedup = parallel_scaling(name, int(n_sensors), arguments.short)
-        print(f"{arguments.scaling_cell}, {arguments.short} epochs x 50 splits: {alone:.1f} s alone, "
-              f"{both[0]:.1f} s and {both[1]:.1f} s two at once: parallel speed-up "
+        print(f"{arguments.scaling_cell}, {arguments.short} epochs x 50 splits: {alone:.1f} s "
+              f"alone, {both[0]:.1f} s and {both[1]:.1f} s two at once: parallel speed-up "
               f"{speedup:.2f} of 2", flush=True)
     models = arguments.models.split(",")
     rows = []
     if not arguments.skip_cells:
-        os.environ.setdefault("XLA_FLAGS", "--xla_cpu_multi_thread_eigen=false "
-                                           "intra_op_parallelism_threads=1")
+        os.environ.setdefault("XLA_FLAGS", _XLA_FLAGS)
         for name in models:
             for n in (24, 4, 2):
-                X, y = datasets.load(n)
-                X, y = X.to_numpy(), y.cat.codes.to_numpy()
-                splits = monte_carlo_splits(len(X), arguments.iterations)
+                X, y, splits = _cell_data(n, arguments.iterations)
                 train = splits[0][0]
                 vectorised = seconds_per_epoch(
                     lambda e: make_model(name).set_params(epochs=e).fit_predict_splits(X, y, splits),
